@@ -1,0 +1,36 @@
+# Fails when an ARM archive or object references float, double, libm, heap,
+# stdio or exception symbols. Run as:
+#   cmake -DNM=arm-none-eabi-nm -DFILE=libfixel_core.a -P check-no-float.cmake
+# core/ must run on a Cortex-M0 with no FPU and no libm; a stray `float` turns
+# into __aeabi_f* soft-float calls, which this catches.
+if(NOT NM OR NOT FILE)
+  message(FATAL_ERROR "usage: cmake -DNM=<nm> -DFILE=<archive> -P check-no-float.cmake")
+endif()
+execute_process(COMMAND ${NM} -u ${FILE} OUTPUT_VARIABLE undefined RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${NM} failed on ${FILE}")
+endif()
+set(forbidden
+  "__aeabi_[fd][a-z0-9]*" "__aeabi_[if]2[fd]" "__aeabi_ui2[fd]" "__aeabi_l2[fd]" "__aeabi_ul2[fd]"
+  "__(add|sub|mul|div|neg|fix|float|extend|trunc)[a-z]*[sd]f[0-9]*"
+  "sqrtf?" "powf?" "expf?" "logf?" "sinf?" "cosf?" "tanf?" "atan2f?" "floorf?" "ceilf?" "fabsf?" "roundf?" "lroundf?"
+  "malloc" "calloc" "realloc" "free" "_Zn[wa][jm]" "_Zn[wa][jm]RKSt9nothrow_t" "_Zd[la]Pv[jm]?"
+  "printf" "sprintf" "snprintf" "puts" "putchar" "fwrite"
+  "__cxa_throw" "__cxa_allocate_exception" "__gxx_personality_v0" "_ZTI[A-Za-z0-9_]*")
+set(hits "")
+string(REPLACE "\n" ";" lines "${undefined}")
+foreach(line IN LISTS lines)
+  string(STRIP "${line}" line)
+  string(REGEX REPLACE "^U[ \t]+" "" sym "${line}")
+  foreach(pat IN LISTS forbidden)
+    if(sym MATCHES "^(${pat})$")
+      list(APPEND hits "${sym}")
+    endif()
+  endforeach()
+endforeach()
+list(REMOVE_DUPLICATES hits)
+if(hits)
+  list(JOIN hits ", " hits_text)
+  message(FATAL_ERROR "${FILE} references forbidden symbols: ${hits_text}")
+endif()
+message(STATUS "no-float check passed: ${FILE}")

@@ -1,0 +1,23 @@
+# fixel::core, the portable renderer. Freestanding C++17: no exceptions, no
+# RTTI, no heap, no stdio, no libm. The same sources build for the host and
+# for every ARM target; see core/README.md for what each header owns.
+file(GLOB_RECURSE FIXEL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE FIXEL_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*.hpp)
+
+add_library(fixel_core STATIC ${FIXEL_CORE_SOURCES} ${FIXEL_CORE_HEADERS})
+add_library(fixel::core ALIAS fixel_core)
+target_include_directories(fixel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(fixel_core PUBLIC cxx_std_17)
+target_compile_options(fixel_core PRIVATE ${FIXEL_CORE_FLAGS})
+# Consumers (tests, host tools) include core headers too; they must compile
+# cleanly under -Wconversion there as well, so the headers carry no warnings.
+
+if(CMAKE_CROSSCOMPILING)
+  # The build itself fails if the ARM archive needs float, libm or the heap.
+  add_custom_command(TARGET fixel_core POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DFILE=$<TARGET_FILE:fixel_core>
+            -P ${PROJECT_SOURCE_DIR}/cmake/check-no-float.cmake
+    COMMENT "Checking fixel_core (${FIXEL_ARM_CPU}) for float/libm/heap symbols"
+    VERBATIM)
+  fixel_feature("core no-float check" ON "post-build on ${FIXEL_ARM_CPU}")
+endif()

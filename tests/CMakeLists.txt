@@ -1,0 +1,38 @@
+# Catch2 tests. Every tests/<label>/<name>.cpp is one executable, and every
+# Catch2 case in it is its own CTest test (catch_discover_tests) carrying the
+# directory's label, so `ctest -L unit` picks a group. A label directory with
+# its own CMakeLists.txt (qemu, fuzz) registers its tests itself.
+add_library(fixel_test_main STATIC support/catch_main.cpp)
+target_compile_definitions(fixel_test_main PUBLIC FIXEL_CATCH2_MAJOR=${FIXEL_CATCH2_MAJOR})
+target_include_directories(fixel_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+if(FIXEL_CATCH2_MAJOR EQUAL 3)
+  target_link_libraries(fixel_test_main PUBLIC Catch2::Catch2WithMain)
+else()
+  target_link_libraries(fixel_test_main PUBLIC Catch2::Catch2)
+endif()
+target_compile_definitions(fixel_test_main PUBLIC
+  FIXEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FIXEL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+get_property(FIXEL_BOARD_LIBS GLOBAL PROPERTY FIXEL_BOARD_LIBS)
+
+foreach(label unit accuracy image driver qemu fuzz)
+  set(dir ${CMAKE_CURRENT_SOURCE_DIR}/${label})
+  if(EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${label})
+    continue()
+  endif()
+  file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+  foreach(src IN LISTS srcs)
+    get_filename_component(stem ${src} NAME_WE)
+    set(exe test_${label}_${stem})
+    add_executable(${exe} ${src})
+    target_compile_options(${exe} PRIVATE ${FIXEL_HOST_FLAGS})
+    target_link_libraries(${exe} PRIVATE fixel_test_main fixel::core fixel::fixel_reference
+                          fixel::fixel_host fixel::fixel_devsim ${FIXEL_BOARD_LIBS})
+    catch_discover_tests(${exe}
+      TEST_PREFIX "${label}.${stem}: "
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      PROPERTIES LABELS ${label} TIMEOUT 300)
+  endforeach()
+endforeach()
