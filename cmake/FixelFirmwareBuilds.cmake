@@ -5,31 +5,41 @@
 # ninja there, which is a no-op when nothing changed).
 include(ExternalProject)
 
-# cpu -> build type. Cortex-M0 is the size-constrained target (-Os).
-set(FIXEL_ARM_TARGETS cortex-m0 cortex-m3 cortex-m4 arm926ej-s)
+# sub-build -> core and build type. Cortex-M0 is the size-constrained target
+# (-Os); cortex-m0-o2 builds only the benchmark harness at -O2, so that the M0
+# instruction counts can be compared with the M3's at the same optimisation.
+set(FIXEL_ARM_TARGETS cortex-m0 cortex-m3 cortex-m4 arm926ej-s cortex-m0-o2)
 set(_bt_cortex-m0 MinSizeRel)
 set(_bt_cortex-m3 Release)
 set(_bt_cortex-m4 Release)
 set(_bt_arm926ej-s Release)
+set(_bt_cortex-m0-o2 Release)
+set(_cpu_cortex-m0-o2 cortex-m0)
+set(_apps_cortex-m0-o2 bench)
 
-foreach(cpu IN LISTS FIXEL_ARM_TARGETS)
-  set(FIXEL_ARM_BUILD_DIR_${cpu} ${CMAKE_BINARY_DIR}/arm/${cpu})
-  ExternalProject_Add(fixel_arm_${cpu}
+foreach(t IN LISTS FIXEL_ARM_TARGETS)
+  set(cpu ${t})
+  if(_cpu_${t})
+    set(cpu ${_cpu_${t}})
+  endif()
+  set(FIXEL_ARM_BUILD_DIR_${t} ${CMAKE_BINARY_DIR}/arm/${t})
+  ExternalProject_Add(fixel_arm_${t}
     SOURCE_DIR ${PROJECT_SOURCE_DIR}
-    BINARY_DIR ${FIXEL_ARM_BUILD_DIR_${cpu}}
+    BINARY_DIR ${FIXEL_ARM_BUILD_DIR_${t}}
     CMAKE_GENERATOR ${CMAKE_GENERATOR}
     CMAKE_ARGS
       -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/toolchain-arm-none-eabi.cmake
       -DFIXEL_ARM_CPU=${cpu}
-      -DCMAKE_BUILD_TYPE=${_bt_${cpu}}
+      -DCMAKE_BUILD_TYPE=${_bt_${t}}
       "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG"
       "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG"
       -DFIXEL_HOST_BINARY_DIR=${CMAKE_BINARY_DIR}
+      "-DFIXEL_FW_APPS=${_apps_${t}}"
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
     USES_TERMINAL_BUILD ON)
   if(TARGET fixel_host_tools)
-    add_dependencies(fixel_arm_${cpu} fixel_host_tools)
+    add_dependencies(fixel_arm_${t} fixel_host_tools)
   endif()
 endforeach()
 
@@ -41,3 +51,18 @@ foreach(cpu cortex-m0 cortex-m3)
             -P ${PROJECT_SOURCE_DIR}/cmake/check-no-float.cmake)
   set_tests_properties(core_no_float_${cpu} PROPERTIES LABELS unit)
 endforeach()
+
+# Core code size on Cortex-M0 at -Os (the cortex-m0 sub-build is MinSizeRel),
+# tables (.rodata) excluded, every archive member counted. A goal of issue 6
+# (<= 16 KiB), reported, not a test gate:
+#   cmake --build <build> --target fixel_core_size_m0
+add_custom_target(fixel_core_size_m0
+  COMMAND ${CMAKE_COMMAND} -DSIZE=arm-none-eabi-size
+          -DFILE=${FIXEL_ARM_BUILD_DIR_cortex-m0}/core/libfixel_core.a
+          -P ${PROJECT_SOURCE_DIR}/firmware/core-size.cmake
+  DEPENDS fixel_arm_cortex-m0
+  COMMENT "fixel core text size on Cortex-M0 -Os"
+  VERBATIM)
+
+# The scene -> const C++ data generator and the generated scene headers.
+include(${PROJECT_SOURCE_DIR}/firmware/scenegen/host.cmake)

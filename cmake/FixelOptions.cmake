@@ -19,7 +19,9 @@ set(FIXEL_CORE_FLAGS -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow -Werr
 set(FIXEL_HOST_WARNINGS -Wall -Wextra -Wno-sign-compare)
 
 if(FIXEL_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+  # -fno-sanitize=vptr: core/ is built with -fno-rtti, so its polymorphic
+  # classes (LineSink, Panel, Bus) have no typeinfo for UBSan's vptr check.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+                      -fno-sanitize=vptr -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

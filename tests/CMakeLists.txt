@@ -2,7 +2,7 @@
 # Catch2 case in it is its own CTest test (catch_discover_tests) carrying the
 # directory's label, so `ctest -L unit` picks a group. A label directory with
 # its own CMakeLists.txt (qemu, fuzz) registers its tests itself.
-add_library(fixel_test_main STATIC support/catch_main.cpp)
+add_library(fixel_test_main STATIC support/catch_main.cpp support/catch_pch.cpp)
 target_compile_definitions(fixel_test_main PUBLIC FIXEL_CATCH2_MAJOR=${FIXEL_CATCH2_MAJOR})
 target_include_directories(fixel_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 if(FIXEL_CATCH2_MAJOR EQUAL 3)
@@ -13,6 +13,16 @@ endif()
 target_compile_definitions(fixel_test_main PUBLIC
   FIXEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FIXEL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# Catch2 v2 is one 17k-line header: compile it once as a precompiled header
+# and reuse it in every test executable (same flags), which roughly halves the
+# suite's build time on 2 cores.
+target_compile_options(fixel_test_main PRIVATE ${FIXEL_HOST_FLAGS})
+target_precompile_headers(fixel_test_main PRIVATE support/fixel_catch.hpp)
+# catch_main.cpp must see CATCH_CONFIG_MAIN before Catch2 itself.
+# GCC 12 at -O1 + ASan also reports a false -Wmaybe-uninitialized inside
+# Catch2's own session code there.
+set_source_files_properties(support/catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+                            COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 get_property(FIXEL_BOARD_LIBS GLOBAL PROPERTY FIXEL_BOARD_LIBS)
 
@@ -28,6 +38,7 @@ foreach(label unit accuracy image driver qemu fuzz)
     set(exe test_${label}_${stem})
     add_executable(${exe} ${src})
     target_compile_options(${exe} PRIVATE ${FIXEL_HOST_FLAGS})
+    target_precompile_headers(${exe} REUSE_FROM fixel_test_main)
     target_link_libraries(${exe} PRIVATE fixel_test_main fixel::core fixel::fixel_reference
                           fixel::fixel_host fixel::fixel_devsim ${FIXEL_BOARD_LIBS})
     catch_discover_tests(${exe}

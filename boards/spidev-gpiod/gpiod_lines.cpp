@@ -1,0 +1,117 @@
+#include "spidev-gpiod/gpiod_lines.hpp"
+
+#include <gpiod.h>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
+
+namespace fixel::boards {
+
+namespace {
+std::string chip_path(const std::string& chip) { return chip.rfind("/dev/", 0) == 0 ? chip : "/dev/" + chip; }
+}  // namespace
+
+#if FIXEL_GPIOD_API == 1
+
+namespace {
+class GpiodV1 final : public GpioPort {
+ public:
+  explicit GpiodV1(gpiod_chip* c) : chip_(c) {}
+  ~GpiodV1() override {
+    for (auto& kv : lines_) gpiod_line_release(kv.second);
+    gpiod_chip_close(chip_);
+  }
+  bool add(int offset, std::string* why) {
+    gpiod_line* l = gpiod_chip_get_line(chip_, static_cast<unsigned>(offset));
+    if (!l || gpiod_line_request_output(l, "fixel", 1) < 0) {
+      *why = "GPIO line " + std::to_string(offset) + ": " + std::strerror(errno);
+      return false;
+    }
+    lines_[offset] = l;
+    return true;
+  }
+  int set(int line, bool value) override {
+    auto it = lines_.find(line);
+    if (it == lines_.end()) return -EINVAL;
+    return gpiod_line_set_value(it->second, value ? 1 : 0) < 0 ? -errno : 0;
+  }
+
+ private:
+  gpiod_chip* chip_;
+  std::map<int, gpiod_line*> lines_;
+};
+}  // namespace
+
+std::unique_ptr<GpioPort> open_gpiod_lines(const std::string& chip, const std::vector<int>& lines, std::string* why) {
+  gpiod_chip* c = gpiod_chip_open(chip_path(chip).c_str());
+  if (!c) {
+    *why = chip_path(chip) + ": " + std::strerror(errno);
+    return nullptr;
+  }
+  auto port = std::make_unique<GpiodV1>(c);
+  for (int l : lines) {
+    if (l >= 0 && !port->add(l, why)) return nullptr;
+  }
+  return port;
+}
+
+#elif FIXEL_GPIOD_API == 2
+
+namespace {
+class GpiodV2 final : public GpioPort {
+ public:
+  GpiodV2(gpiod_chip* c, gpiod_line_request* r) : chip_(c), req_(r) {}
+  ~GpiodV2() override {
+    gpiod_line_request_release(req_);
+    gpiod_chip_close(chip_);
+  }
+  int set(int line, bool value) override {
+    const int rc = gpiod_line_request_set_value(req_, static_cast<unsigned int>(line),
+                                                value ? GPIOD_LINE_VALUE_ACTIVE : GPIOD_LINE_VALUE_INACTIVE);
+    return rc < 0 ? -errno : 0;
+  }
+
+ private:
+  gpiod_chip* chip_;
+  gpiod_line_request* req_;
+};
+}  // namespace
+
+std::unique_ptr<GpioPort> open_gpiod_lines(const std::string& chip, const std::vector<int>& lines, std::string* why) {
+  gpiod_chip* c = gpiod_chip_open(chip_path(chip).c_str());
+  if (!c) {
+    *why = chip_path(chip) + ": " + std::strerror(errno);
+    return nullptr;
+  }
+  std::vector<unsigned int> offsets;
+  for (int l : lines) if (l >= 0) offsets.push_back(static_cast<unsigned int>(l));
+  gpiod_line_settings* s = gpiod_line_settings_new();
+  gpiod_line_config* lc = gpiod_line_config_new();
+  gpiod_request_config* rc = gpiod_request_config_new();
+  gpiod_line_request* req = nullptr;
+  if (s && lc && rc) {
+    gpiod_line_settings_set_direction(s, GPIOD_LINE_DIRECTION_OUTPUT);
+    gpiod_line_settings_set_output_value(s, GPIOD_LINE_VALUE_ACTIVE);
+    gpiod_request_config_set_consumer(rc, "fixel");
+    if (gpiod_line_config_add_line_settings(lc, offsets.data(), offsets.size(), s) == 0) {
+      req = gpiod_chip_request_lines(c, rc, lc);
+    }
+  }
+  const int e = errno;
+  if (s) gpiod_line_settings_free(s);
+  if (lc) gpiod_line_config_free(lc);
+  if (rc) gpiod_request_config_free(rc);
+  if (!req) {
+    *why = "GPIO lines on " + chip_path(chip) + ": " + std::strerror(e);
+    gpiod_chip_close(c);
+    return nullptr;
+  }
+  return std::make_unique<GpiodV2>(c, req);
+}
+
+#else
+#error "FIXEL_GPIOD_API must be 1 or 2"
+#endif
+
+}  // namespace fixel::boards

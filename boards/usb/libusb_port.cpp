@@ -1,0 +1,87 @@
+// The libusb-1.0 implementation of the USB seam. Not exercised by the tests
+// (no device here); everything above it is, through simulators.
+#include <libusb-1.0/libusb.h>
+
+#include <cstring>
+
+#include "usb/usb_port.hpp"
+
+namespace fixel::boards {
+
+namespace {
+
+class LibusbPort final : public UsbPort {
+ public:
+  LibusbPort(libusb_context* ctx, libusb_device_handle* h, int iface) : ctx_(ctx), h_(h), iface_(iface) {}
+  ~LibusbPort() override {
+    libusb_release_interface(h_, iface_);
+    libusb_close(h_);  // auto-detach re-attaches the kernel driver
+    libusb_exit(ctx_);
+  }
+  int control(uint8_t rt, uint8_t req, uint16_t value, uint16_t index, uint8_t* data, uint16_t len,
+              unsigned timeout_ms) override {
+    return libusb_control_transfer(h_, rt, req, value, index, data, len, timeout_ms);
+  }
+  int bulk_out(uint8_t ep, const uint8_t* data, int len, int* transferred, unsigned timeout_ms) override {
+    // libusb's signature is not const-correct; it does not write to OUT buffers.
+    return libusb_bulk_transfer(h_, ep, const_cast<uint8_t*>(data), len, transferred, timeout_ms);
+  }
+  int bulk_in(uint8_t ep, uint8_t* data, int len, int* transferred, unsigned timeout_ms) override {
+    return libusb_bulk_transfer(h_, static_cast<uint8_t>(ep | LIBUSB_ENDPOINT_IN), data, len, transferred,
+                                timeout_ms);
+  }
+  uint16_t interface_number() const override { return static_cast<uint16_t>(iface_); }
+
+ private:
+  libusb_context* ctx_;
+  libusb_device_handle* h_;
+  int iface_;
+};
+
+class LibusbOpener final : public UsbOpener {
+ public:
+  std::unique_ptr<UsbPort> open(const UsbMatch& m, int* error) override {
+    libusb_context* ctx = nullptr;
+    int rc = libusb_init(&ctx);
+    if (rc != 0) { *error = rc; return nullptr; }
+    libusb_device** list = nullptr;
+    const ssize_t n = libusb_get_device_list(ctx, &list);
+    libusb_device_handle* found = nullptr;
+    int last = kUsbNotFound;
+    for (ssize_t i = 0; i < n && !found; ++i) {
+      libusb_device_descriptor d;
+      if (libusb_get_device_descriptor(list[i], &d) != 0) continue;
+      if (d.idVendor != m.vid || d.idProduct != m.pid) continue;
+      libusb_device_handle* h = nullptr;
+      rc = libusb_open(list[i], &h);
+      if (rc != 0) { last = rc; continue; }
+      if (!m.serial.empty()) {
+        unsigned char s[128] = {};
+        if (d.iSerialNumber == 0 ||
+            libusb_get_string_descriptor_ascii(h, d.iSerialNumber, s, sizeof s - 1) < 0 ||
+            m.serial != reinterpret_cast<const char*>(s)) {
+          libusb_close(h);
+          continue;
+        }
+      }
+      found = h;
+    }
+    if (list) libusb_free_device_list(list, 1);
+    if (!found) { libusb_exit(ctx); *error = last; return nullptr; }
+    libusb_set_auto_detach_kernel_driver(found, 1);
+    if (libusb_kernel_driver_active(found, m.interface) == 1) {
+      rc = libusb_detach_kernel_driver(found, m.interface);
+      if (rc != 0 && rc != LIBUSB_ERROR_NOT_SUPPORTED) { libusb_close(found); libusb_exit(ctx); *error = rc; return nullptr; }
+    }
+    rc = libusb_claim_interface(found, m.interface);
+    if (rc != 0) { libusb_close(found); libusb_exit(ctx); *error = rc; return nullptr; }
+    *error = kUsbOk;
+    return std::make_unique<LibusbPort>(ctx, found, m.interface);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<UsbOpener> make_libusb_opener() { return std::make_unique<LibusbOpener>(); }
+
+}  // namespace fixel::boards

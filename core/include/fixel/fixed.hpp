@@ -1,0 +1,320 @@
+// fixel/fixed.hpp: Q-format fixed-point numbers and the exact integer helpers under them.
+//
+// Owns: Fixed<Storage, FracBits> (the value is raw * 2^-FracBits), the named formats (Q16_16,
+// Q2_30, ...), saturation, rounding multiply/divide, and 32x32->64 products that never call
+// __aeabi_lmul on Cortex-M0 (16x16->32 partial products there, one UMULL/SMULL elsewhere; the
+// result is exact either way, so host and MCU agree bit for bit).
+//
+// Rounding and overflow, everywhere in this header:
+//  - "round" means round half up: floor(x + 1/2), done as (v + 2^(s-1)) >> s with an arithmetic
+//    shift (GCC and Clang define >> of a negative value as arithmetic).
+//  - Every conversion, add, subtract, multiply and divide saturates to the storage range of the
+//    result type instead of wrapping. Division by zero gives the maximum (or minimum, for a
+//    negative dividend) and 0/0 gives 0.
+// Freestanding: no float, no libm, no heap. Safe to include from core/ and from host code.
+#pragma once
+
+#include <limits>
+#include <stdint.h>
+#include <type_traits>
+
+namespace fixel {
+
+// ---- exact wide products ------------------------------------------------------------------
+
+// a * b exactly, with four 16x16->32 multiplies: what Cortex-M0 (MULS is 32x32->32) can do
+// without a library call. Always available so that tests can compare it with the native product.
+constexpr uint64_t umul32_wide_portable(uint32_t a, uint32_t b) noexcept {
+  const uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+  const uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+  const uint32_t mid = lh + (ll >> 16);             // <= (2^16-1)^2 + 2^16-1: no overflow
+  const uint32_t mid2 = (mid & 0xFFFFu) + hl;       // likewise
+  const uint32_t lo = (mid2 << 16) | (ll & 0xFFFFu);
+  const uint32_t hi = hh + (mid >> 16) + (mid2 >> 16);
+  return (static_cast<uint64_t>(hi) << 32) | lo;
+}
+
+constexpr uint64_t umul32_wide(uint32_t a, uint32_t b) noexcept {
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+  return umul32_wide_portable(a, b);
+#else
+  return static_cast<uint64_t>(a) * b;
+#endif
+}
+
+// Signed a * b exactly from the unsigned product with a two's complement correction: the
+// Cortex-M0 form, always available so that tests/unit/fixed.cpp can check it on the host.
+constexpr int64_t smul32_wide_portable(int32_t a, int32_t b) noexcept {
+  const uint32_t ua = static_cast<uint32_t>(a), ub = static_cast<uint32_t>(b);
+  uint64_t p = umul32_wide_portable(ua, ub);
+  if (a < 0) p -= static_cast<uint64_t>(ub) << 32;
+  if (b < 0) p -= static_cast<uint64_t>(ua) << 32;
+  return static_cast<int64_t>(p);
+}
+
+constexpr int64_t smul32_wide(int32_t a, int32_t b) noexcept {
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+  return smul32_wide_portable(a, b);
+#else
+  return static_cast<int64_t>(a) * b;  // one SMULL / IMUL
+#endif
+}
+
+// 16x16->32: one MULS on every ARM core.
+constexpr int32_t mul16x16(int16_t a, int16_t b) noexcept {
+  return static_cast<int32_t>(a) * static_cast<int32_t>(b);
+}
+constexpr uint32_t umul16x16(uint16_t a, uint16_t b) noexcept {
+  return static_cast<uint32_t>(a) * static_cast<uint32_t>(b);
+}
+
+// ---- 64-bit shifts by a variable amount, on 32-bit halves ------------------------------------
+// Cortex-M0 would call __aeabi_llsl/__aeabi_llsr for `v << s` with a run-time s; these do the
+// same with 32-bit shifts only. s in [0, 63].
+constexpr uint64_t shl64(uint64_t v, int s) noexcept {
+  const uint32_t hi = static_cast<uint32_t>(v >> 32), lo = static_cast<uint32_t>(v);
+  if (s == 0) return v;
+  if (s < 32) {
+    return (static_cast<uint64_t>((hi << s) | (lo >> (32 - s))) << 32) | (lo << s);
+  }
+  return static_cast<uint64_t>(lo << (s - 32)) << 32;
+}
+constexpr uint64_t shr64(uint64_t v, int s) noexcept {
+  const uint32_t hi = static_cast<uint32_t>(v >> 32), lo = static_cast<uint32_t>(v);
+  if (s == 0) return v;
+  if (s < 32) {
+    return (static_cast<uint64_t>(hi >> s) << 32) | ((lo >> s) | (hi << (32 - s)));
+  }
+  return hi >> (s - 32);
+}
+
+// ---- saturation and rounding shifts ---------------------------------------------------------
+
+template <typename S>
+constexpr S saturate(int64_t v) noexcept {
+  static_assert(std::is_integral<S>::value && sizeof(S) <= 4, "storage up to 32 bits");
+  constexpr int64_t lo = static_cast<int64_t>(std::numeric_limits<S>::min());
+  constexpr int64_t hi = static_cast<int64_t>(std::numeric_limits<S>::max());
+  return static_cast<S>(v < lo ? lo : (v > hi ? hi : v));
+}
+
+// v * 2^-s rounded half up, s in [0, 62]. Variable s is done on 32-bit halves, so Cortex-M0 does
+// not call __aeabi_lasr; the result is identical to the plain 64-bit expression.
+constexpr int64_t shift_right_round64(int64_t v, int s) noexcept {
+  if (s <= 0) return v;
+#if !defined(__ARM_ARCH_6M__) && !defined(__ARM_ARCH_8M_BASE__)
+  {  // cores with 64-bit shifts in hardware or inline: the same result, directly
+    const uint64_t w = static_cast<uint64_t>(v) + (uint64_t{1} << (s - 1));
+    const bool over = v >= 0 && static_cast<int64_t>(w) < 0;
+    return over ? static_cast<int64_t>(w >> s) : (static_cast<int64_t>(w) >> s);
+  }
+#endif
+  // v + 2^(s-1) in unsigned arithmetic; it passes INT64_MAX only for large positive v, and then
+  // the shift must be logical instead of arithmetic.
+  const uint64_t uv = static_cast<uint64_t>(v) + shl64(1, s - 1);
+  const bool wrapped = v >= 0 && (uv >> 63) != 0;
+  const uint32_t hi = static_cast<uint32_t>(uv >> 32), lo = static_cast<uint32_t>(uv);
+  const uint32_t sign = (!wrapped && (hi >> 31) != 0) ? 0xFFFFFFFFu : 0u;
+  uint32_t rhi = 0, rlo = 0;
+  if (s < 32) {
+    rlo = (lo >> s) | (hi << (32 - s));
+    rhi = (hi >> s) | (s > 0 ? (sign << (32 - s)) : 0u);
+  } else {
+    const int t = s - 32;
+    rlo = t == 0 ? hi : ((hi >> t) | (sign << (32 - t)));
+    rhi = sign;
+  }
+  return static_cast<int64_t>((static_cast<uint64_t>(rhi) << 32) | rlo);
+}
+
+// v * 2^-s rounded half up and saturated to int32.
+constexpr int32_t shift_round_sat32(int64_t v, int s) noexcept {
+  return saturate<int32_t>(shift_right_round64(v, s));
+}
+
+// The same with a compile-time shift, for |v| < 2^62 (any exact 32x32 product or a sum of
+// three of them at most 2^61 each): the bias add cannot overflow, so it is two instructions on
+// 64-bit cores and a constant-shift sequence on Cortex-M0.
+template <int S>
+constexpr int32_t round_shift_sat32(int64_t v) noexcept {
+  static_assert(S > 0 && S < 63, "shift in [1, 62]");
+  return saturate<int32_t>((v + (int64_t{1} << (S - 1))) >> S);
+}
+// round(a * b / 2^S) saturated to int32 (round half up).
+template <int S>
+constexpr int32_t mul_round_sat32(int32_t a, int32_t b) noexcept {
+  return round_shift_sat32<S>(smul32_wide(a, b));
+}
+
+// v * 2^s saturated to int64 (s in [0, 62]).
+constexpr int64_t shift_left_sat64(int64_t v, int s) noexcept {
+  if (s <= 0) return v;
+  const int64_t lim = static_cast<int64_t>(shr64(static_cast<uint64_t>(INT64_MAX), s));
+  if (v > lim) return std::numeric_limits<int64_t>::max();
+  if (v < -lim - 1) return std::numeric_limits<int64_t>::min();
+  return static_cast<int64_t>(shl64(static_cast<uint64_t>(v), s));
+}
+
+// Round-to-nearest division (ties away from zero); den == 0 saturates by the sign of num.
+constexpr int64_t div_round64(int64_t num, int64_t den) noexcept {
+  if (den == 0) {
+    return num > 0 ? std::numeric_limits<int64_t>::max()
+                   : (num < 0 ? std::numeric_limits<int64_t>::min() : 0);
+  }
+  if (den < 0) {
+    num = -num;  // callers keep |num| < 2^62
+    den = -den;
+  }
+  const int64_t half = den / 2;
+  return num >= 0 ? (num + half) / den : -((-num + half) / den);
+}
+
+// ---- the Q-format type -----------------------------------------------------------------------
+
+template <typename S, int F>
+struct Fixed {
+  static_assert(std::is_integral<S>::value && sizeof(S) <= 4, "storage: an integer up to 32 bits");
+  static_assert(F >= 0 && F < 32, "fraction bits in [0, 31]");
+  using storage_type = S;
+  static constexpr int frac_bits = F;
+  static constexpr bool is_signed = std::is_signed<S>::value;
+
+  S raw;  // value = raw * 2^-F
+
+  static constexpr Fixed from_raw(S r) noexcept { return Fixed{r}; }
+  static constexpr Fixed from_raw_sat(int64_t r) noexcept { return Fixed{saturate<S>(r)}; }
+  // Integer to fixed, saturating.
+  static constexpr Fixed from_int(int32_t v) noexcept {
+    return Fixed{saturate<S>(shift_left_sat64(v, F))};
+  }
+  // num/den rounded to the nearest representable value, saturating (a compile-time constant
+  // helper: Fixed::ratio(3, 4) is 0.75).
+  static constexpr Fixed ratio(int64_t num, int64_t den) noexcept {
+    return Fixed{saturate<S>(div_round64(shift_left_sat64(num, F), den))};
+  }
+  static constexpr Fixed one() noexcept { return from_int(1); }  // saturates if 1 is out of range
+  static constexpr Fixed zero() noexcept { return Fixed{0}; }
+  static constexpr Fixed max() noexcept { return Fixed{std::numeric_limits<S>::max()}; }
+  static constexpr Fixed min() noexcept { return Fixed{std::numeric_limits<S>::min()}; }
+  static constexpr Fixed epsilon() noexcept { return Fixed{1}; }
+
+  constexpr int64_t wide() const noexcept { return static_cast<int64_t>(raw); }
+  // Integer part, rounded toward -infinity.
+  constexpr int32_t to_int_floor() const noexcept {
+    return static_cast<int32_t>(wide() >> F);
+  }
+  // Nearest integer, half up.
+  constexpr int32_t to_int_round() const noexcept { return shift_round_sat32(wide(), F); }
+
+  // Conversion to another format: rounded half up when fraction bits are dropped, saturated.
+  template <typename To>
+  constexpr To to() const noexcept {
+    constexpr int d = To::frac_bits - F;
+    using TS = typename To::storage_type;
+    if constexpr (d >= 0) {
+      return To{saturate<TS>(shift_left_sat64(wide(), d))};
+    } else {
+      return To{saturate<TS>(shift_right_round64(wide(), -d))};
+    }
+  }
+
+  constexpr Fixed operator-() const noexcept { return from_raw_sat(-wide()); }
+  friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
+    return from_raw_sat(a.wide() + b.wide());
+  }
+  friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
+    return from_raw_sat(a.wide() - b.wide());
+  }
+  // Same-format product: exact product, rounded half up to F bits, saturated.
+  friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
+    return from_raw_sat(shift_right_round64(wide_product(a.raw, b.raw), F));
+  }
+  // Same-format quotient: rounded to nearest (ties away from zero), saturated; x/0 saturates.
+  friend constexpr Fixed operator/(Fixed a, Fixed b) noexcept {
+    return from_raw_sat(div_round64(shift_left_sat64(a.wide(), F), b.wide()));
+  }
+  Fixed& operator+=(Fixed b) noexcept { return *this = *this + b; }
+  Fixed& operator-=(Fixed b) noexcept { return *this = *this - b; }
+  Fixed& operator*=(Fixed b) noexcept { return *this = *this * b; }
+
+  friend constexpr bool operator==(Fixed a, Fixed b) noexcept { return a.raw == b.raw; }
+  friend constexpr bool operator!=(Fixed a, Fixed b) noexcept { return a.raw != b.raw; }
+  friend constexpr bool operator<(Fixed a, Fixed b) noexcept { return a.raw < b.raw; }
+  friend constexpr bool operator<=(Fixed a, Fixed b) noexcept { return a.raw <= b.raw; }
+  friend constexpr bool operator>(Fixed a, Fixed b) noexcept { return a.raw > b.raw; }
+  friend constexpr bool operator>=(Fixed a, Fixed b) noexcept { return a.raw >= b.raw; }
+
+  // Exact product of two raw values of any storage up to 32 bits (no __aeabi_lmul on M0).
+  static constexpr int64_t wide_product(S a, S b) noexcept {
+    if constexpr (sizeof(S) <= 2) {
+      return static_cast<int64_t>(static_cast<int32_t>(a) * static_cast<int32_t>(b));
+    } else if constexpr (std::is_signed<S>::value) {
+      return smul32_wide(static_cast<int32_t>(a), static_cast<int32_t>(b));
+    } else {
+      const uint64_t p = umul32_wide(static_cast<uint32_t>(a), static_cast<uint32_t>(b));
+      return p > static_cast<uint64_t>(std::numeric_limits<int64_t>::max())
+                 ? std::numeric_limits<int64_t>::max()
+                 : static_cast<int64_t>(p);
+    }
+  }
+};
+
+// Mixed-format product: a * b rounded half up into format R, saturated.
+template <typename R, typename SA, int FA, typename SB, int FB>
+constexpr R mul(Fixed<SA, FA> a, Fixed<SB, FB> b) noexcept {
+  int64_t p;
+  if constexpr (sizeof(SA) <= 2 && sizeof(SB) <= 2) {
+    p = static_cast<int64_t>(static_cast<int32_t>(a.raw) * static_cast<int32_t>(b.raw));
+  } else if constexpr (std::is_unsigned<SA>::value && std::is_unsigned<SB>::value) {
+    const uint64_t up = umul32_wide(static_cast<uint32_t>(a.raw), static_cast<uint32_t>(b.raw));
+    p = up > static_cast<uint64_t>(std::numeric_limits<int64_t>::max())
+            ? std::numeric_limits<int64_t>::max()
+            : static_cast<int64_t>(up);
+  } else {
+    // Any storage up to 32 bits, other than uint32 x uint32, fits int32 or is non-negative
+    // below 2^32; a uint32 operand is split so that the product stays exact.
+    if constexpr (std::is_same<SA, uint32_t>::value) {
+      const int64_t hi = smul32_wide(static_cast<int32_t>(a.raw >> 1), static_cast<int32_t>(b.raw));
+      p = hi * 2 + ((a.raw & 1u) ? static_cast<int64_t>(b.raw) : 0);
+    } else if constexpr (std::is_same<SB, uint32_t>::value) {
+      const int64_t hi = smul32_wide(static_cast<int32_t>(a.raw), static_cast<int32_t>(b.raw >> 1));
+      p = hi * 2 + ((b.raw & 1u) ? static_cast<int64_t>(a.raw) : 0);
+    } else {
+      p = smul32_wide(static_cast<int32_t>(a.raw), static_cast<int32_t>(b.raw));
+    }
+  }
+  constexpr int s = FA + FB - R::frac_bits;
+  using RS = typename R::storage_type;
+  if constexpr (s >= 0) {
+    return R{saturate<RS>(shift_right_round64(p, s))};
+  } else {
+    return R{saturate<RS>(shift_left_sat64(p, -s))};
+  }
+}
+
+// Mixed-format quotient a / b into format R: rounded to nearest (ties away from zero),
+// saturated; b == 0 saturates by the sign of a. Uses a 64-bit division: setup code, not per pixel.
+template <typename R, typename SA, int FA, typename SB, int FB>
+constexpr R div(Fixed<SA, FA> a, Fixed<SB, FB> b) noexcept {
+  // a/b in R = a.raw * 2^(R - FA + FB) / b.raw.
+  constexpr int s = R::frac_bits - FA + FB;
+  static_assert(s >= -62 && s <= 62, "format gap too large");
+  using RS = typename R::storage_type;
+  if constexpr (s >= 0) {
+    return R{saturate<RS>(div_round64(shift_left_sat64(a.wide(), s), b.wide()))};
+  } else {
+    return R{saturate<RS>(shift_right_round64(div_round64(a.wide(), b.wide()), -s))};
+  }
+}
+
+// ---- named formats -----------------------------------------------------------------------
+using Q16_16 = Fixed<int32_t, 16>;   // general scalars, eye-space coordinates: +-32768, 1.5e-5
+using Q8_24 = Fixed<int32_t, 24>;    // lighting accumulators: +-128, 6e-8
+using Q2_30 = Fixed<int32_t, 30>;    // unit vectors, cosines: [-2, 2), 9.3e-10
+using Q1_15 = Fixed<int16_t, 15>;    // 16-bit cosines / coefficients: [-1, 1)
+using Q4_12 = Fixed<int16_t, 12>;    // 16-bit values in [-8, 8)
+using UQ0_16 = Fixed<uint16_t, 16>;  // [0, 1) in 16 bits (specular table entries)
+using UQ4_12 = Fixed<uint16_t, 12>;  // [0, 16) in 16 bits (fast-path Ip*K products)
+using UQ1_15 = Fixed<uint16_t, 15>;  // [0, 2) in 16 bits (shaded channels, 1.0 = 32768)
+
+}  // namespace fixel

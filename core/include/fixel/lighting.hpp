@@ -1,0 +1,113 @@
+// fixel/lighting.hpp: the Phong / Blinn illumination model, general evaluation.
+//
+// Owns: Material, Light, LightingEnv, shade() and shade_q24(). Per RGB channel:
+//   I = Ie + Ia Ka + sum_i att_i spot_i [ Ip_i Kd max(N.L_i, 0) + Ip_i Ks max(R_i.V, 0)^n ]
+//   R = 2 (N.L) N - L (Phong) or N.H with H = normalize(L + V) (Blinn), per material;
+//   the specular term is 0 where N.L <= 0.
+//   att = 1 / (kc + kl d + kq d^2) for point and spot lights (1 for directional lights, and 1
+//   when kc = kl = kq = 0); spot = (-L.D)^e where -L.D >= cos_cutoff, else 0 (1 for others).
+// Viewer: infinite (V = env.view_dir for every point) or local (V = normalize(-P), the eye at
+// the origin of eye space; V = (0, 0, 1) at P = 0). Blinn with L = -V (H undefined) gives 0.
+// Output: each channel clamped to [0, 1] as UQ1.15 (32768 = 1.0), rounded half up.
+// Quantisation to the panel's bit depth and ordered dithering: color.hpp / dither.hpp.
+//
+// Formats: colours and coefficients Q16_16 (Ka, Kd, Ks typically in [0, 1]; Ia, Ip, Ie >= 0,
+// < 128), unit vectors Q2_30, eye-space positions Q16_16 (keep |light - point| components
+// below 16384 so that d^2 fits), exponent n as Q16.16 in [1, 2000] (clamped), accumulators
+// Q8_24 (saturating).
+// Precision: every product is exact 32x32->64 and rounded once to Q8_24 (2^-25, 1.5e-5/255);
+// cosines come from exact dot products; the only approximations are rsqrt/recip (<= 5e-8
+// relative), the specular table (<= 0.072/255 absolute, spec_table.hpp) and the final rounding
+// to Q1.15 (0.004/255). The table's absolute error would be magnified by a gain att*Ip*Ks > 1
+// (an attenuation denominator below 1, or Ip*Ks > 1), so for such a light, and for a material
+// without a table, the power is computed exactly instead (integer log/exp, spec_table.hpp:
+// slow, 64-bit divisions, __aeabi_ldivmod on Cortex-M; use gains <= 1 for speed).
+// tests/accuracy measures <= 1/255 against host_sim/reference/lighting_ref.
+// Cost (gain <= 1): no division, no __aeabi_lmul on Cortex-M0 (products via umul32_wide); a
+// directional light is ~15 exact products, a point light adds 2 rsqrt and the attenuation.
+// For the per-pixel fast path (infinite viewer, directional lights) see lighting_fast.hpp.
+#pragma once
+
+#include "fixel/rsqrt.hpp"
+#include "fixel/spec_table.hpp"
+
+namespace fixel {
+
+struct RgbQ16 {
+  Q16_16 r, g, b;
+};
+
+// Shaded linear intensities, UQ1.15 per channel: 0..32768 stands for [0, 1].
+struct Rgb15 {
+  uint16_t r, g, b;
+};
+
+// Unclamped intensities, Q8.24 per channel (saturating at +-128).
+struct RgbQ24 {
+  int32_t c[3];
+};
+
+enum class SpecularModel : uint8_t { phong, blinn };
+
+struct Material {
+  RgbQ16 ka, kd, ks;       // ambient, diffuse, specular reflectances
+  RgbQ16 ie;               // emission
+  uint32_t shininess_q16;  // n, Q16.16, any real value in [1, 2000] (clamped)
+  SpecularModel model;
+  const SpecTable* spec;   // table built for shininess_q16; nullptr: exact slow pow
+};
+
+enum class LightType : uint8_t { directional, point, spot };
+
+struct Light {
+  LightType type;
+  RgbQ16 intensity;        // Ip per channel
+  Vec3<Q2_30> direction;   // directional: unit vector toward the light;
+                           // spot: unit axis, pointing from the light into the scene
+  Vec3<Q16_16> position;   // point and spot: eye space
+  Q16_16 kc, kl, kq;       // attenuation coefficients (point and spot), >= 0
+  Q2_30 spot_cos_cutoff;   // spot: lit where -L.D >= cos(cutoff)
+  uint8_t spot_exponent;   // spot: integer exponent 0..128 (clamped)
+};
+
+constexpr int kMaxLights = 8;
+
+enum class Viewer : uint8_t { infinite, local };
+
+struct LightingEnv {
+  RgbQ16 ambient;           // Ia
+  Light lights[kMaxLights];
+  uint8_t light_count;      // 0..8 (clamped)
+  Viewer viewer;
+  Vec3<Q2_30> view_dir;     // infinite viewer: unit vector toward the viewer, e.g. (0, 0, 1)
+};
+
+// Unit vector toward the viewer at eye-space point p.
+Vec3<Q2_30> view_vector(const LightingEnv& env, Vec3<Q16_16> p) noexcept;
+
+// The model at one point: unit normal n, eye-space position p (used by point/spot lights and
+// the local viewer), viewer direction from env. Clamped to [0, 1], UQ1.15.
+Rgb15 shade(const Material& m, const LightingEnv& env, Vec3<Q2_30> n, Vec3<Q16_16> p) noexcept;
+// Same with an explicit unit viewer vector v.
+Rgb15 shade(const Material& m, const LightingEnv& env, Vec3<Q2_30> n, Vec3<Q16_16> p,
+            Vec3<Q2_30> v) noexcept;
+// Before the clamp, Q8.24.
+RgbQ24 shade_q24(const Material& m, const LightingEnv& env, Vec3<Q2_30> n, Vec3<Q16_16> p,
+                 Vec3<Q2_30> v) noexcept;
+
+// Q8.24 -> UQ1.15 clamped to [0, 1], rounded half up.
+constexpr uint16_t clamp_to_q15(int32_t c_q24) noexcept {
+  if (c_q24 <= 0) return 0;
+  const uint32_t v = (static_cast<uint32_t>(c_q24) + 256u) >> 9;
+  return static_cast<uint16_t>(v > 32768u ? 32768u : v);
+}
+
+// 1 - R.V in Q2.30 from N.L, N.V and L.V (R = 2 (N.L) N - L, so R.V = 2 (N.L)(N.V) - L.V):
+// the specular table input of the Phong form. Saturated to the int32 range.
+constexpr int32_t phong_u_q30(int32_t nl_q30, int32_t nv_q30, int32_t lv_q30) noexcept {
+  // |nl nv| <= 2^62, so the rounding bias cannot overflow; rv itself may exceed 32 bits.
+  const int64_t rv = ((smul32_wide(nl_q30, nv_q30) + (int64_t{1} << 28)) >> 29) - lv_q30;
+  return saturate<int32_t>((int64_t{1} << 30) - rv);
+}
+
+}  // namespace fixel

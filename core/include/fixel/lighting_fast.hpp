@@ -1,0 +1,86 @@
+// fixel/lighting_fast.hpp: the per-pixel fast path of the lighting model for the span loop.
+//
+// Owns: FastShading / FastLight (the per-material, per-light setup, built once per object by
+// make_fast_shading), and the three inline per-pixel steps fast_begin, fast_add, fast_finish.
+// Valid for an infinite viewer and directional lights only (make_fast_shading returns false
+// otherwise: use shade() from lighting.hpp). The result is the same model as shade().
+//
+// Intended span loop (h2's Phong mode): interpolate an unnormalised normal N' (any format),
+// forward-difference dnl = N'.L_i, dnh = N'.H_i (Blinn) or dnv = N'.V (Phong) per light, and
+// len2 = |N'|^2, then per pixel:
+//   ScaleFactor r = rsqrt_q(len2, len2_frac);                 // 6 products, once per pixel
+//   FastAccum acc = fast_begin(setup);
+//   for each light i:
+//     int32_t nl = mul_scale(dnl_i, dot_frac, r, 30);          // cos N.L, Q2.30
+//     if (nl > 0) {
+//       int32_t u = (blinn) ? (1 << 30) - mul_scale(dnh_i, dot_frac, r, 30)
+//                           : phong_u_q30(nl, mul_scale(dnv, dot_frac, r, 30), light.lv_q30);
+//       fast_add(acc, light, nl, setup.spec->lookup(u));
+//     }
+//   Rgb15 out = fast_finish(acc);
+// Precision: fast_add uses cos as Q1.15 and Ip*K as UQ4.12 (16x16->32 products): <= 0.02/255
+// per light and channel from the product rounding, plus the table error (<= 0.072/255) times
+// Ip*Ks, plus the cosine (rsqrt 2e-8). make_fast_shading refuses Ip*Kd or Ip*Ks >= 8 (the
+// error would approach 1/255 there; use shade()). Cost per light: 2 16x16 multiplies per
+// channel, 1 table lookup, 1-2 mul_scale.
+#pragma once
+
+#include "fixel/lighting.hpp"
+
+namespace fixel {
+
+struct FastLight {
+  Vec3<Q2_30> l;    // unit vector toward the light
+  Vec3<Q2_30> h;    // Blinn half vector normalize(L + V) (zero if L = -V)
+  int32_t lv_q30;   // L.V, for Phong: R.V = 2 (N.L)(N.V) - L.V
+  uint16_t kd[3];   // Ip * Kd per channel, UQ4.12
+  uint16_t ks[3];   // Ip * Ks per channel, UQ4.12
+};
+
+struct FastShading {
+  uint32_t base[3];         // Ie + Ia Ka per channel, Q8.24 (>= 0)
+  FastLight light[kMaxLights];
+  uint8_t count;
+  SpecularModel model;
+  Vec3<Q2_30> v;            // the infinite viewer direction
+  const SpecTable* spec;    // the material's table (required)
+};
+
+// Builds the setup. Returns false (and leaves `out` unusable) if the viewer is local, a light
+// is not directional, the material has no table, an Ip*K product is >= 8, or Ie + Ia Ka < 0.
+bool make_fast_shading(const Material& m, const LightingEnv& env, FastShading& out) noexcept;
+
+struct FastAccum {
+  uint32_t c[3];  // Q8.24
+};
+
+inline FastAccum fast_begin(const FastShading& s) noexcept {
+  return {{s.base[0], s.base[1], s.base[2]}};
+}
+
+// Adds one light: cos_nl_q30 = N.L (> 0), spec_q16 = table result (Q0.16).
+inline void fast_add(FastAccum& a, const FastLight& l, int32_t cos_nl_q30,
+                     uint32_t spec_q16) noexcept {
+  uint32_t c15 = (static_cast<uint32_t>(cos_nl_q30) + (1u << 14)) >> 15;  // Q1.15, rounded
+  if (c15 > 32768u) c15 = 32768u;
+  for (int k = 0; k < 3; ++k) {
+    // UQ4.12 * Q1.15 = Q5.27 (< 2^31) -> Q8.24; UQ4.12 * Q0.16 = Q4.28 (< 2^32) -> Q8.24.
+    const uint32_t t = ((static_cast<uint32_t>(l.kd[k]) * c15 + 4u) >> 3) +
+                       ((static_cast<uint32_t>(l.ks[k]) * spec_q16 + 8u) >> 4);
+    const uint32_t s = a.c[k] + t;
+    a.c[k] = s < t ? 0xFFFFFFFFu : s;  // saturate
+  }
+}
+
+inline Rgb15 fast_finish(const FastAccum& a) noexcept {
+  auto q = [](uint32_t c) {
+    const uint32_t v = (c >> 9) + ((c >> 8) & 1u);  // Q8.24 -> Q1.15, rounded half up
+    return static_cast<uint16_t>(v > 32768u ? 32768u : v);
+  };
+  return {q(a.c[0]), q(a.c[1]), q(a.c[2])};
+}
+
+// The whole fast path for a unit normal (Gouraud vertices, tests).
+Rgb15 shade_fast(const FastShading& s, Vec3<Q2_30> n) noexcept;
+
+}  // namespace fixel

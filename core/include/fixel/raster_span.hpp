@@ -1,0 +1,62 @@
+// The span loop of the scanline renderer: row spans of active triangles, their depth, and
+// the shading of each run of pixels that one triangle won. Owns: active_span, depth_at,
+// SpanContext and shade_span (flat, Gouraud and Phong, perspective-correct or affine).
+//
+// Interpolation: at a pixel centre p, E_k(p) / area2 are the screen-space barycentrics of
+// vertex k; with z_k = near / w_k the perspective-correct weights are E_k z_k / sum(E_j z_j).
+//  - depth: near / w is affine in screen space, so z(p) = sum(E_k z_k) / sum(E_k) exactly at
+//    the first pixel of a span, then stepped by dzdx (Q0.28, rounded) per pixel;
+//  - Gouraud: the colour is exact (perspective-correct) at the ends of sub-segments of at
+//    most kGouraudSegment pixels and linear between them;
+//  - Phong: the unnormalised normal u(x) = sum(E_k(x) z_k n_k) is linear along the row (its
+//    scale is irrelevant because it is renormalised), so N.L, N.H (or N.V) are linear and
+//    |u|^2 is quadratic: all three are forward-differenced exactly in int64 and only one
+//    rsqrt per pixel remains (lighting_fast.hpp). Point lights or a local viewer fall back
+//    to the general model with the eye position rebuilt from the pixel and its depth.
+#pragma once
+
+#include "fixel/lighting_fast.hpp"
+#include "fixel/raster_active.hpp"
+
+namespace fixel {
+
+constexpr uint8_t kNoWinner = 0xFF;
+constexpr int32_t kGouraudSegment = 16;
+
+// UQ1.15 intensity (32768 = 1.0) to 8 bits, rounded half up.
+constexpr uint8_t to_8bit(uint32_t c15) noexcept {
+  const uint32_t v = (c15 * 255u + 16384u) >> 15;
+  return static_cast<uint8_t>(v > 255u ? 255u : v);
+}
+
+// rsqrt_q(x, 60) of rsqrt.hpp, bit-identical, specialised for the Phong span loop.
+ScaleFactor rsqrt_q60(uint64_t x) noexcept;
+
+// Covered pixels [*x0, *x1) of the triangle on its current row, within [xmin, xmax).
+bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x0,
+                 int32_t* x1) noexcept;
+
+// Depth (near / w, Q0.28) at the centre of pixel x of the current row (x inside the span).
+int32_t depth_at(const ActiveTriangle& a, int32_t x) noexcept;
+
+struct SpanContext {
+  PixelFormat format;
+  bool dither;
+  bool affine;
+  const Viewport* vp;
+  const Material* material;
+  const LightingEnv* env;
+  const FastShading* fast;  // null: general model per pixel
+};
+
+// Fills pixels [x0, x1) of row y with one colour (flat runs, background): fill_span with the
+// undithered 16-bit formats packed once.
+void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, int32_t x1,
+              uint8_t* line) noexcept;
+
+// Shades pixels [x0, x1) of row y with triangle a into `line`; returns the number of
+// pixels written by the shader (x1 - x0): the pixels_shaded statistic.
+uint32_t shade_span(const SpanContext& ctx, const ActiveTriangle& a, int32_t y, int32_t x0,
+                    int32_t x1, uint8_t* line) noexcept;
+
+}  // namespace fixel

@@ -1,0 +1,119 @@
+// The scanline renderer: scene in, finished lines out, in O(width) memory.
+// Owns: RenderTarget, RendererLimits, Renderer (the per-frame pipeline) and geometry_pass
+// (the snapped screen triangles, for the double reference and for tests).
+//
+// Per frame:
+//  1. vertex pass: every vertex is transformed and projected once into a 4-byte screen
+//     cache (x, y as int16 in Q.4; a sentinel marks "needs clipping");
+//  2. triangle pass: back faces, zero-area and off-screen triangles are culled; the rest
+//     are linked into a bucket list by their first row (one uint16 link per triangle);
+//     triangles with a flagged vertex are clipped (near, far, guard band) first;
+//  3. per row: triangles whose first row it is are set up (edge functions, depth plane,
+//     per-vertex colours or normals) into the active list, sorted by submission order;
+//     visibility is resolved over the row into one depth line and one winner line;
+//     then each run of pixels won by one triangle is shaded, exactly once per pixel;
+//     finished rows are packed into the band buffer and handed to the LineSink.
+//
+// Renderer RAM (ram_bytes in the stats; all of it in the caller's arena, no heap):
+//   sizeof(Renderer)
+//   + max_objects * (ObjectXform + FastShading)        per-object frame state (~460 B)
+//   + 4 * max_vertices (2 with compact_cache)           screen cache
+//   + 2 * max_triangles + 2 * max_height                bucket links and heads
+//   + 5 * max_width                                     depth line (int32) + winner line (uint8)
+//   + max_band_lines * max_width * max_bytes_per_pixel  the band being filled
+//   + sizeof(ActiveTriangle) * max_active               active list (96 B each, raster_active.hpp)
+//   + alignment padding (< 8 per array)
+// Stack (not in ram_bytes): about 2 KiB in the clipping path (pieces and clip buffers).
+// S1 (1106 vertices, 2208 triangles, 240 x 240 RGB565, 1 line, 48 active, 1 object)
+// measures 16136 bytes, 13928 with compact_cache; tests/unit/raster_ram.cpp asserts
+// <= 16384 and <= 14336 from the stats. The peak active count on S1 is 42.
+//
+// Shading, per object: flat (one colour per face, from the face normal at the centroid),
+// Gouraud (the model per vertex, colours interpolated) or Phong (normal interpolated,
+// renormalised, the model per pixel). Interpolation is perspective-correct unless
+// RenderTarget::affine is set. Depth ties go to the triangle submitted first (object order,
+// then triangle order): a later triangle must be strictly nearer to win a pixel.
+#pragma once
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "fixel/framebuffer.hpp"  // convenience: the full-frame target
+#include "fixel/line_sink.hpp"
+#include "fixel/raster_triangle.hpp"
+#include "fixel/render_stats.hpp"
+#include "fixel/scene.hpp"
+
+namespace fixel {
+
+struct RenderTarget {
+  uint16_t width = 240;
+  uint16_t height = 240;
+  PixelFormat format = PixelFormat::rgb565_be;
+  bool dither = false;       // 4x4 ordered dithering for formats of 16 bits or fewer
+  uint16_t band_lines = 1;   // lines per write_lines call (band mode for DMA), >= 1
+  bool affine = false;       // screen-linear interpolation instead of perspective-correct
+};
+
+struct RendererLimits {
+  uint16_t max_width = 240;
+  uint16_t max_height = 240;
+  uint16_t max_band_lines = 1;
+  uint8_t max_bytes_per_pixel = 4;  // sizes the band buffer (4 covers every format)
+  uint32_t max_vertices = 0;        // sum of vertex_count over the scene's objects
+  uint32_t max_triangles = 0;       // sum of triangle_count, at most 65534
+  uint16_t max_active = 48;         // triangles overlapping one row, at most 254
+  uint16_t max_objects = 1;         // objects per scene
+  // false: 4-byte screen cache (x, y) per vertex; back faces, zero-area and off-screen
+  // triangles are culled before bucketing. true: 2 bytes (y only) per vertex; those are
+  // bucketed and culled when their first row is reached (less RAM, more CPU). The image
+  // and the stats are the same either way.
+  bool compact_cache = false;
+};
+
+// One screen triangle as the rasterizer sees it, after culling and clipping (geometry_pass).
+struct GeometryTriangle {
+  ScreenTriangle screen;     // snapped, oriented (signed_area2 > 0)
+  uint16_t object = 0;       // index into Scene::objects
+  uint32_t triangle = 0;     // index into that object's mesh
+  uint8_t piece = 0;         // 0.. for the pieces of a clipped triangle
+  bool clipped = false;
+  bool back_face = false;    // a back face drawn because culling is off
+  int32_t w_q16[3] = {0, 0, 0};  // eye depth of each vertex, Q16.16
+  // Vertex k of this triangle = sum_j bary_q30[k][j] * source vertex j (mesh order), Q2.30.
+  // Front faces come with vertices 1 and 2 swapped (screen orientation), visible here.
+  int32_t bary_q30[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+};
+using GeometryCallback = void (*)(void* ctx, const GeometryTriangle& t);
+
+// Runs steps 1-2 without an arena (transforms each triangle's vertices directly) and calls
+// `cb` for every triangle the renderer would draw, in the renderer's submission order.
+// Counts triangles_in/culled/clipped/drawn and bad_index into *stats (if not null).
+// Returns false (calling nothing) when the camera or target is outside the safe ranges.
+bool geometry_pass(const Scene& scene, const RenderTarget& target, GeometryCallback cb, void* ctx,
+                   RenderStats* stats) noexcept;
+
+class Renderer {
+ public:
+  // Bytes of arena the limits need (the RAM formula above, minus sizeof(Renderer)).
+  static size_t arena_bytes(const RendererLimits& limits) noexcept;
+
+  // `arena` must stay valid while the renderer is used; 8-byte alignment is not required.
+  Renderer(const RendererLimits& limits, void* arena, size_t arena_size) noexcept;
+
+  // Renders one frame into `sink`. Returns true when every line was delivered. A frame the
+  // limits cannot hold (size, vertex or triangle counts, bad camera) is refused before
+  // anything is sent (stats->frame_refused). `stats` may be null.
+  bool render(const Scene& scene, const RenderTarget& target, LineSink& sink,
+              RenderStats* stats) noexcept;
+
+  bool ok() const noexcept { return ok_; }  // the arena was large enough for the limits
+
+ private:
+  RendererLimits limits_;
+  uint8_t* arena_;
+  size_t arena_size_;
+  bool ok_;
+};
+
+}  // namespace fixel

@@ -1,0 +1,42 @@
+// The scene as the fixed-point core renders it (all values fixed point; host code converts
+// from its double scene description). Owns: Shading, SceneObject and Scene. Materials,
+// lights and the illumination model are lighting.hpp's (Material, LightingEnv).
+//
+// Conventions: the camera (camera.hpp) maps world to eye space; object models map model to
+// world space; the lights of Scene::lighting are given in EYE space (directions toward the
+// light, positions), as lighting.hpp evaluates them, and view_dir is (0, 0, 1) for the usual
+// infinite viewer. Normals for lighting are eye-space unit vectors.
+#pragma once
+
+#include <stdint.h>
+
+#include "fixel/camera.hpp"
+#include "fixel/lighting.hpp"
+#include "fixel/mesh.hpp"
+#include "fixel/pixel_format.hpp"
+
+namespace fixel {
+
+enum class Shading : uint8_t {
+  flat,     // one colour per face: the model at the face centroid with the face normal
+  gouraud,  // the model at each vertex, colours interpolated
+  phong,    // the normal interpolated, renormalised, the model at each pixel
+};
+
+struct SceneObject {
+  const Mesh* mesh = nullptr;
+  Mat4<Q16_16> model = Mat4<Q16_16>::identity();  // model -> world (rows 0..2, affine)
+  const Material* material = nullptr;             // required
+  Shading shading = Shading::phong;
+  bool cull_backfaces = true;
+};
+
+struct Scene {
+  const SceneObject* objects = nullptr;
+  uint16_t object_count = 0;
+  Camera camera;
+  LightingEnv lighting{};  // eye space
+  PixelRgb8 background{0, 0, 0};
+};
+
+}  // namespace fixel

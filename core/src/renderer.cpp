@@ -1,0 +1,601 @@
+// The scanline renderer (see renderer.hpp for the pipeline and the RAM formula).
+#include "fixel/renderer.hpp"
+
+#include "fixel/lighting_fast.hpp"
+#include "fixel/raster_active.hpp"
+#include "fixel/raster_span.hpp"
+
+namespace fixel {
+namespace {
+
+constexpr uint16_t kEnd = 0xFFFF;
+constexpr int16_t kNeedsClip = INT16_MIN;
+constexpr uint32_t kMaxTotalTriangles = 65534;
+
+struct CachedVertex {
+  int16_t x_q4, y_q4;  // x_q4 == kNeedsClip: outside near/far/guard band
+};
+
+struct ObjectFrame {
+  ObjectXform xf;
+  FastShading fast;
+  uint32_t vbase, tbase;
+  bool fast_ok;
+};
+
+struct Layout {
+  size_t objects, cache, links, heads, depth, winner, band, active, total;
+};
+
+size_t align8(size_t v) noexcept { return (v + 7u) & ~size_t{7}; }
+
+Layout layout_for(const RendererLimits& l) noexcept {
+  Layout o{};
+  size_t at = 0;
+  auto take = [&at](size_t bytes) {
+    const size_t here = at;
+    at = align8(at + bytes);
+    return here;
+  };
+  o.objects = take(sizeof(ObjectFrame) * l.max_objects);
+  o.cache = take((l.compact_cache ? sizeof(int16_t) : sizeof(CachedVertex)) * l.max_vertices);
+  o.links = take(sizeof(uint16_t) * l.max_triangles);
+  o.heads = take(sizeof(uint16_t) * l.max_height);
+  o.depth = take(sizeof(int32_t) * l.max_width);
+  o.winner = take(sizeof(uint8_t) * l.max_width);
+  o.band = take(size_t{l.max_band_lines} * l.max_width * l.max_bytes_per_pixel);
+  o.active = take(sizeof(ActiveTriangle) * l.max_active);
+  o.total = at;
+  return o;
+}
+
+// Everything one frame needs, on the stack of render().
+struct Frame {
+  const Scene* scene;
+  RenderTarget tgt;
+  Viewport vp;
+  RenderStats* st;
+  ObjectFrame* obj;
+  CachedVertex* cache;   // xy cache (default)
+  int16_t* cache_y;      // compact cache: y only (RendererLimits::compact_cache)
+  uint16_t* link;
+  uint16_t* head;
+  int32_t* depth;
+  uint8_t* winner;
+  uint8_t* band;
+  size_t stride;
+  ActiveTriangle* act;
+  int n_act;
+  int max_act;
+};
+
+bool indices_ok(const Mesh& m, const MeshTriangle& t) noexcept {
+  return t.v[0] < m.vertex_count && t.v[1] < m.vertex_count && t.v[2] < m.vertex_count;
+}
+
+// Pixels [x0, x1] of a Q.4 range [lo, hi] whose centres lie inside, clipped to [0, n).
+bool centres_inside(int32_t lo, int32_t hi, int32_t n) noexcept {
+  const int64_t first = ceil_div(int64_t{lo} - 8, 16);
+  const int64_t last = floor_div(int64_t{hi} - 8, 16);
+  return first <= last && last >= 0 && first < n;
+}
+
+// Transforms and projects the three vertices of a source triangle, then makes its pieces.
+PieceResult source_pieces(const Viewport& vp, const ObjectXform& xf, const Mesh& mesh,
+                          const MeshTriangle& t, bool cull, Vec3<Q16_16> eye[3],
+                          TrianglePiece* pieces, int* count, bool* flipped, bool* clipped) noexcept {
+  ScreenVertex sv[3];
+  bool ok[3];
+  for (int k = 0; k < 3; ++k) {
+    eye[k] = eye_position(xf, mesh.positions[t.v[k]]);
+    // A saturated eye coordinate is beyond the safe range (|eye| < 2^15, geometry.hpp):
+    // the clamped vertex would draw a different triangle, so the triangle is refused.
+    const int32_t raws[3] = {eye[k].x.raw, eye[k].y.raw, eye[k].z.raw};
+    for (const int32_t raw : raws) {
+      if (raw == INT32_MAX || raw == INT32_MIN) {
+        *count = 0;
+        return PieceResult::outside;
+      }
+    }
+    ok[k] = project(vp, eye[k], &sv[k]);
+  }
+  return make_pieces(vp, eye, sv, ok, cull, pieces, count, flipped, clipped);
+}
+
+// Bounds of the pieces: do they reach a pixel centre on screen? First row (clamped to 0).
+bool pieces_on_screen(const Viewport& vp, const TrianglePiece* p, int n, int32_t* first_row) noexcept {
+  bool any = false;
+  int32_t best = INT32_MAX;
+  for (int i = 0; i < n; ++i) {
+    int32_t xlo = p[i].s.v[0].x_q4, xhi = xlo;
+    for (int k = 1; k < 3; ++k) {
+      if (p[i].s.v[k].x_q4 < xlo) xlo = p[i].s.v[k].x_q4;
+      if (p[i].s.v[k].x_q4 > xhi) xhi = p[i].s.v[k].x_q4;
+    }
+    int32_t y0 = 0, y1 = 0;
+    row_range(p[i].s, &y0, &y1);
+    if (!centres_inside(xlo, xhi, vp.width) || y1 <= 0 || y0 >= vp.height || y0 >= y1) continue;
+    any = true;
+    if (y0 < best) best = y0;
+  }
+  *first_row = best < 0 ? 0 : best;
+  return any;
+}
+
+// ---- pass 1: vertices and buckets -------------------------------------------------------
+
+void bucket_object(Frame& f, uint16_t o) {
+  const SceneObject& so = f.scene->objects[o];
+  const Mesh& mesh = *so.mesh;
+  ObjectFrame& of = f.obj[o];
+  const bool compact = f.cache_y != nullptr;
+  CachedVertex* cache = compact ? nullptr : f.cache + of.vbase;
+  int16_t* cache_y = compact ? f.cache_y + of.vbase : nullptr;
+  for (uint32_t v = 0; v < mesh.vertex_count; ++v) {
+    ScreenVertex sv;
+    const bool ok = project(f.vp, eye_position(of.xf, mesh.positions[v]), &sv);
+    if (compact) {
+      cache_y[v] = ok ? static_cast<int16_t>(sv.y_q4) : kNeedsClip;
+    } else {
+      cache[v] = ok ? CachedVertex{static_cast<int16_t>(sv.x_q4), static_cast<int16_t>(sv.y_q4)}
+                    : CachedVertex{kNeedsClip, 0};
+    }
+  }
+  RenderStats& st = *f.st;
+  for (uint32_t t = 0; t < mesh.triangle_count; ++t) {
+    const MeshTriangle& tri = mesh.triangles[t];
+    ++st.triangles_in;
+    if (!indices_ok(mesh, tri)) {
+      ++st.bad_index;
+      continue;
+    }
+    int32_t first_row = 0;
+    if (compact && cache_y[tri.v[0]] != kNeedsClip && cache_y[tri.v[1]] != kNeedsClip &&
+        cache_y[tri.v[2]] != kNeedsClip) {
+      // Rows only; culling (facing, zero area, x off screen) happens at activation.
+      ScreenTriangle rows{};
+      for (int k = 0; k < 3; ++k) rows.v[k].y_q4 = cache_y[tri.v[k]];
+      int32_t y0 = 0, y1 = 0;
+      row_range(rows, &y0, &y1);
+      if (y1 <= 0 || y0 >= f.vp.height || y0 >= y1) {
+        ++st.triangles_culled;
+        continue;
+      }
+      first_row = y0 < 0 ? 0 : y0;
+    } else if (!compact && cache[tri.v[0]].x_q4 != kNeedsClip && cache[tri.v[1]].x_q4 != kNeedsClip &&
+               cache[tri.v[2]].x_q4 != kNeedsClip) {
+      const CachedVertex& c0 = cache[tri.v[0]];
+      const CachedVertex& c1 = cache[tri.v[1]];
+      const CachedVertex& c2 = cache[tri.v[2]];
+      // Same integers make_pieces would see: the cache holds the snapped projections.
+      const ScreenVertex a{c0.x_q4, c0.y_q4, 0}, b{c1.x_q4, c1.y_q4, 0}, c{c2.x_q4, c2.y_q4, 0};
+      const int64_t area = signed_area2(a, b, c);
+      if (area == 0) {
+        ++st.degenerate;
+        ++st.triangles_culled;
+        continue;
+      }
+      if (area > 0 && so.cull_backfaces) {  // front faces have area2 < 0 (y down)
+        ++st.triangles_culled;
+        continue;
+      }
+      TrianglePiece p;
+      p.s = {{a, b, c}};
+      if (!pieces_on_screen(f.vp, &p, 1, &first_row)) {
+        ++st.triangles_culled;
+        continue;
+      }
+    } else {
+      Vec3<Q16_16> eye[3];
+      TrianglePiece pieces[kMaxPieces];
+      int n = 0;
+      bool flipped = false, clipped = false;
+      const PieceResult r =
+          source_pieces(f.vp, of.xf, mesh, tri, so.cull_backfaces, eye, pieces, &n, &flipped, &clipped);
+      if (r == PieceResult::degenerate) ++st.degenerate;
+      if (r != PieceResult::ok || !pieces_on_screen(f.vp, pieces, n, &first_row)) {
+        ++st.triangles_culled;
+        continue;
+      }
+      ++st.triangles_clipped;
+    }
+    const uint32_t g = of.tbase + t;
+    f.link[g] = f.head[first_row];
+    f.head[first_row] = static_cast<uint16_t>(g);
+  }
+}
+
+// ---- activation --------------------------------------------------------------------------
+
+// Face normal (eye space, unit) of a source triangle.
+Vec3<Q2_30> face_normal(const Vec3<Q16_16> e[3]) noexcept {
+  const Vec3<Q16_16> u = e[1] - e[0], w = e[2] - e[0];
+  int64_t c[3] = {int64_t{u.y.raw} * w.z.raw - int64_t{u.z.raw} * w.y.raw,
+                  int64_t{u.z.raw} * w.x.raw - int64_t{u.x.raw} * w.z.raw,
+                  int64_t{u.x.raw} * w.y.raw - int64_t{u.y.raw} * w.x.raw};
+  int64_t big = 0;
+  for (int64_t v : c) big = (v < 0 ? -v : v) > big ? (v < 0 ? -v : v) : big;
+  int sh = 0;
+  while ((big >> sh) >= (int64_t{1} << 30)) ++sh;
+  using Raw = Fixed<int32_t, 30>;
+  const Vec3<Raw> n{Raw::from_raw(static_cast<int32_t>(c[0] >> sh)),
+                    Raw::from_raw(static_cast<int32_t>(c[1] >> sh)),
+                    Raw::from_raw(static_cast<int32_t>(c[2] >> sh))};
+  return normalize(n);
+}
+
+int16_t to_q15(Q2_30 v) noexcept {
+  const int32_t r = shift_round_sat32(v.wide(), 15);
+  return static_cast<int16_t>(r > 32767 ? 32767 : (r < -32767 ? -32767 : r));
+}
+
+// Inserts a piece into the active list, keeping it sorted by `order`. False when full.
+bool insert_active(Frame& f, const ActiveTriangle& a) noexcept {
+  if (f.n_act >= f.max_act) return false;
+  int i = f.n_act;
+  while (i > 0 && f.act[i - 1].order > a.order) {
+    f.act[i] = f.act[i - 1];
+    --i;
+  }
+  f.act[i] = a;
+  ++f.n_act;
+  return true;
+}
+
+void activate(Frame& f, uint32_t g, int32_t y) {
+  // Find the object (objects are few; their triangle bases are increasing).
+  uint16_t o = 0;
+  while (o + 1 < f.scene->object_count && f.obj[o + 1].tbase <= g) ++o;
+  const SceneObject& so = f.scene->objects[o];
+  const Mesh& mesh = *so.mesh;
+  const ObjectFrame& of = f.obj[o];
+  const MeshTriangle& tri = mesh.triangles[g - of.tbase];
+  Vec3<Q16_16> eye[3];
+  TrianglePiece pieces[kMaxPieces];
+  int n = 0;
+  bool flipped = false, clipped = false;
+  const PieceResult pr =
+      source_pieces(f.vp, of.xf, mesh, tri, so.cull_backfaces, eye, pieces, &n, &flipped, &clipped);
+  int32_t first_row = 0;
+  if (n == 0 || (f.cache_y != nullptr && !pieces_on_screen(f.vp, pieces, n, &first_row))) {
+    // Only in compact mode (pass 1 already culled these otherwise, with the same integers).
+    if (pr == PieceResult::degenerate) ++f.st->degenerate;
+    ++f.st->triangles_culled;
+    return;
+  }
+  if (f.n_act + n > f.max_act) {
+    ++f.st->capacity_dropped;
+    return;
+  }
+  ++f.st->triangles_drawn;
+
+  // Per-source-vertex shading inputs.
+  const Material& mat = *so.material;
+  const LightingEnv& env = f.scene->lighting;
+  ActiveTriangle base{};
+  base.object = o;
+  base.shading = static_cast<uint8_t>(so.shading);
+  Vec3<Q2_30> fn{};
+  bool have_fn = false;
+  auto face = [&]() {
+    if (!have_fn) {
+      fn = face_normal(eye);
+      have_fn = true;
+    }
+    return fn;
+  };
+  Vec3<Q2_30> vn[3];
+  if (so.shading != Shading::flat) {
+    for (int k = 0; k < 3; ++k) {
+      if (mesh.normals != nullptr) {
+        vn[k] = eye_normal(of.xf, mesh.normals[tri.v[k]]);
+        if (vn[k].x.raw == 0 && vn[k].y.raw == 0 && vn[k].z.raw == 0) {
+          ++f.st->zero_normals;
+          vn[k] = face();
+        }
+      } else {
+        vn[k] = face();
+      }
+    }
+  }
+  uint16_t src_color[3][3] = {};
+  if (so.shading == Shading::flat) {
+    const Vec3<Q16_16> c{Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].x.raw} + eye[1].x.raw + eye[2].x.raw) / 3)),
+                         Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].y.raw} + eye[1].y.raw + eye[2].y.raw) / 3)),
+                         Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].z.raw} + eye[1].z.raw + eye[2].z.raw) / 3))};
+    const Rgb15 s = shade(mat, env, face(), c);
+    base.v.flat = {to_8bit(s.r), to_8bit(s.g), to_8bit(s.b)};
+  } else if (so.shading == Shading::gouraud) {
+    for (int k = 0; k < 3; ++k) {
+      const Rgb15 s = of.fast_ok ? shade_fast(of.fast, vn[k]) : shade(mat, env, vn[k], eye[k]);
+      src_color[k][0] = s.r;
+      src_color[k][1] = s.g;
+      src_color[k][2] = s.b;
+    }
+  }
+
+  bool dropped = false;
+  for (int i = 0; i < n; ++i) {
+    const TrianglePiece& p = pieces[i];
+    ActiveTriangle a = base;
+    setup_active(a, p.s, y);
+    a.order = g * 8u + static_cast<uint32_t>(i);
+    const bool identity = !clipped;
+    for (int k = 0; k < 3; ++k) {
+      // Source weights of piece vertex k (identity unless clipped; a flipped unclipped
+      // triangle has rows 1 and 2 swapped).
+      const int32_t* b = p.bary_q30[k];
+      if (so.shading == Shading::gouraud) {
+        for (int c = 0; c < 3; ++c) {
+          int64_t s = 0;
+          for (int j = 0; j < 3; ++j) s += int64_t{b[j]} * src_color[j][c];
+          const int64_t v = shift_right_round64(s, 30);
+          a.v.color[k][c] = static_cast<uint16_t>(v < 0 ? 0 : (v > 32768 ? 32768 : v));
+        }
+      } else if (so.shading == Shading::phong) {
+        if (identity) {
+          int j = 0;
+          while (j < 2 && b[j] == 0) ++j;
+          a.v.normal[k][0] = to_q15(vn[j].x);
+          a.v.normal[k][1] = to_q15(vn[j].y);
+          a.v.normal[k][2] = to_q15(vn[j].z);
+        } else {
+          int64_t s[3] = {0, 0, 0};
+          for (int j = 0; j < 3; ++j) {
+            s[0] += int64_t{b[j]} * vn[j].x.raw;
+            s[1] += int64_t{b[j]} * vn[j].y.raw;
+            s[2] += int64_t{b[j]} * vn[j].z.raw;
+          }
+          for (int c = 0; c < 3; ++c)
+            a.v.normal[k][c] = to_q15(Q2_30::from_raw(shift_round_sat32(s[c], 30)));
+        }
+      }
+    }
+    if (!insert_active(f, a)) dropped = true;
+  }
+  if (dropped) ++f.st->capacity_dropped;  // cannot happen: room was checked above
+  (void)flipped;
+}
+
+// ---- per row -------------------------------------------------------------------------------
+
+void resolve_row(Frame& f) noexcept {
+  const int32_t w = f.vp.width;
+  __builtin_memset(f.depth, 0, sizeof(int32_t) * static_cast<size_t>(w));
+  __builtin_memset(f.winner, kNoWinner, static_cast<size_t>(w));
+  for (int i = 0; i < f.n_act; ++i) {
+    const ActiveTriangle& a = f.act[i];
+    int32_t x0 = 0, x1 = 0;
+    if (!active_span(a, 0, w, &x0, &x1)) continue;
+    int32_t z = depth_at(a, x0);
+    const int32_t dz = a.dzdx;
+    int32_t* d = f.depth;
+    uint8_t* win = f.winner;
+    const uint8_t id = static_cast<uint8_t>(i);
+    for (int32_t x = x0; x < x1; ++x) {
+      if (z > d[x]) {
+        d[x] = z;
+        win[x] = id;
+      }
+      // Modular step: the value after the span's last pixel may leave int32 for a
+      // triangle with an extreme depth slope, but it is never used; the depths at
+      // the span's pixels are in range, so wrapping here is exact where it matters.
+      z = static_cast<int32_t>(static_cast<uint32_t>(z) + static_cast<uint32_t>(dz));
+    }
+  }
+}
+
+void shade_row(Frame& f, int32_t y, uint8_t* line) noexcept {
+  const int32_t w = f.vp.width;
+  const PixelFormat fmt = f.tgt.format;
+  const bool dither = f.tgt.dither;
+  int32_t x = 0;
+  uint32_t covered = 0, shaded = 0;
+  while (x < w) {
+    const uint8_t id = f.winner[x];
+    int32_t e = x + 1;
+    while (e < w && f.winner[e] == id) ++e;
+    if (id == kNoWinner) {
+      fill_run(fmt, dither, f.scene->background, y, x, e, line);
+    } else {
+      const ActiveTriangle& a = f.act[id];
+      const SceneObject& so = f.scene->objects[a.object];
+      const ObjectFrame& of = f.obj[a.object];
+      SpanContext ctx{fmt, dither, f.tgt.affine, &f.vp, so.material, &f.scene->lighting,
+                      of.fast_ok ? &of.fast : nullptr};
+      shaded += shade_span(ctx, a, y, x, e, line);
+      covered += static_cast<uint32_t>(e - x);
+    }
+    x = e;
+  }
+  f.st->pixels_covered += covered;
+  f.st->pixels_shaded += shaded;
+}
+
+void advance_row(Frame& f, int32_t next_y) noexcept {
+  int m = 0;
+  for (int i = 0; i < f.n_act; ++i) {
+    ActiveTriangle& a = f.act[i];
+    if (a.y_end <= next_y) continue;
+    advance_active(a);
+    if (m != i) f.act[m] = a;
+    ++m;
+  }
+  f.n_act = m;
+}
+
+bool scene_valid(const Scene& s, const RenderTarget& t, const RendererLimits* l) noexcept {
+  if (t.width == 0 || t.height == 0 || t.band_lines == 0) return false;
+  if (static_cast<int>(t.format) >= kPixelFormatCount) return false;  // not a PixelFormat
+  if (s.object_count > 0 && s.objects == nullptr) return false;
+  if (l != nullptr) {
+    if (t.width > l->max_width || t.height > l->max_height || t.band_lines > l->max_band_lines ||
+        s.object_count > l->max_objects)
+      return false;
+    if (bits_per_pixel(t.format) > 8u * l->max_bytes_per_pixel) return false;
+  }
+  uint32_t verts = 0, tris = 0;
+  for (uint16_t o = 0; o < s.object_count; ++o) {
+    const SceneObject& so = s.objects[o];
+    if (so.mesh == nullptr || so.material == nullptr) return false;
+    if (so.mesh->vertex_count > 0 && so.mesh->positions == nullptr) return false;
+    if (so.mesh->triangle_count > 0 && so.mesh->triangles == nullptr) return false;
+    if (so.mesh->triangle_count > kMaxTotalTriangles) return false;
+    verts += so.mesh->vertex_count;
+    tris += so.mesh->triangle_count;
+    if (tris > kMaxTotalTriangles) return false;
+  }
+  if (l != nullptr && (verts > l->max_vertices || tris > l->max_triangles)) return false;
+  return true;
+}
+
+}  // namespace
+
+size_t Renderer::arena_bytes(const RendererLimits& limits) noexcept {
+  return layout_for(limits).total + 8;  // + worst-case alignment of the arena start
+}
+
+Renderer::Renderer(const RendererLimits& limits, void* arena, size_t arena_size) noexcept
+    : limits_(limits), arena_(static_cast<uint8_t*>(arena)), arena_size_(arena_size), ok_(false) {
+  if (limits_.max_active > 254) limits_.max_active = 254;
+  if (limits_.max_triangles > kMaxTotalTriangles) limits_.max_triangles = kMaxTotalTriangles;
+  if (limits_.max_band_lines == 0) limits_.max_band_lines = 1;
+  ok_ = arena_ != nullptr && arena_size_ >= arena_bytes(limits_);
+}
+
+bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& sink,
+                      RenderStats* stats) noexcept {
+  RenderStats local;
+  RenderStats& st = stats != nullptr ? *stats : local;
+  st = RenderStats{};
+  Frame f{};
+  f.scene = &scene;
+  f.tgt = target;
+  f.st = &st;
+  const Layout lay = layout_for(limits_);
+  st.ram_bytes = static_cast<uint32_t>(sizeof(Renderer) + lay.total);
+  if (!ok_ || !scene_valid(scene, target, &limits_) ||
+      !make_viewport(scene.camera, target.width, target.height, &f.vp)) {
+    st.frame_refused = true;
+    return false;
+  }
+  FrameInfo info;
+  info.width = target.width;
+  info.height = target.height;
+  info.format = target.format;
+  info.max_band_lines = target.band_lines;
+  info.stride = line_bytes(target.format, target.width);
+  f.stride = info.stride;
+
+  uint8_t* base = arena_;
+  while ((reinterpret_cast<uintptr_t>(base) & 7u) != 0) ++base;
+  f.obj = reinterpret_cast<ObjectFrame*>(base + lay.objects);
+  f.cache = limits_.compact_cache ? nullptr : reinterpret_cast<CachedVertex*>(base + lay.cache);
+  f.cache_y = limits_.compact_cache ? reinterpret_cast<int16_t*>(base + lay.cache) : nullptr;
+  f.link = reinterpret_cast<uint16_t*>(base + lay.links);
+  f.head = reinterpret_cast<uint16_t*>(base + lay.heads);
+  f.depth = reinterpret_cast<int32_t*>(base + lay.depth);
+  f.winner = base + lay.winner;
+  f.band = base + lay.band;
+  f.act = reinterpret_cast<ActiveTriangle*>(base + lay.active);
+  f.max_act = limits_.max_active;
+  f.n_act = 0;
+
+  uint32_t vbase = 0, tbase = 0;
+  for (uint16_t o = 0; o < scene.object_count; ++o) {
+    const SceneObject& so = scene.objects[o];
+    ObjectFrame& of = f.obj[o];
+    of.xf = make_object_xform(scene.camera.view, so.model);
+    of.vbase = vbase;
+    of.tbase = tbase;
+    of.fast_ok = make_fast_shading(*so.material, scene.lighting, of.fast);
+    vbase += so.mesh->vertex_count;
+    tbase += so.mesh->triangle_count;
+  }
+  for (int32_t y = 0; y < f.vp.height; ++y) f.head[y] = kEnd;
+  for (uint16_t o = 0; o < scene.object_count; ++o) bucket_object(f, o);
+
+  if (!sink.begin_frame(info)) {
+    st.sink_aborted = true;
+    sink.end_frame(false);
+    return false;
+  }
+  const int32_t band = target.band_lines;
+  int32_t band_start = 0;
+  for (int32_t y = 0; y < f.vp.height; ++y) {
+    for (uint16_t g = f.head[y]; g != kEnd; g = f.link[g]) activate(f, g, y);
+    if (static_cast<uint32_t>(f.n_act) > st.active_peak) st.active_peak = static_cast<uint32_t>(f.n_act);
+    resolve_row(f);
+    uint8_t* line = f.band + static_cast<size_t>(y - band_start) * f.stride;
+    shade_row(f, y, line);
+    advance_row(f, y + 1);
+    if (y - band_start + 1 == band || y + 1 == f.vp.height) {
+      const uint16_t count = static_cast<uint16_t>(y - band_start + 1);
+      if (!sink.write_lines(static_cast<uint16_t>(band_start), count, f.band)) {
+        st.sink_aborted = true;
+        sink.end_frame(false);
+        return false;
+      }
+      band_start = y + 1;
+    }
+  }
+  sink.end_frame(true);
+  return true;
+}
+
+bool geometry_pass(const Scene& scene, const RenderTarget& target, GeometryCallback cb, void* ctx,
+                   RenderStats* stats) noexcept {
+  RenderStats local;
+  RenderStats& st = stats != nullptr ? *stats : local;
+  st = RenderStats{};
+  Viewport vp;
+  if (!scene_valid(scene, target, nullptr) ||
+      !make_viewport(scene.camera, target.width, target.height, &vp)) {
+    st.frame_refused = true;
+    return false;
+  }
+  for (uint16_t o = 0; o < scene.object_count; ++o) {
+    const SceneObject& so = scene.objects[o];
+    const Mesh& mesh = *so.mesh;
+    const ObjectXform xf = make_object_xform(scene.camera.view, so.model);
+    for (uint32_t t = 0; t < mesh.triangle_count; ++t) {
+      ++st.triangles_in;
+      const MeshTriangle& tri = mesh.triangles[t];
+      if (!indices_ok(mesh, tri)) {
+        ++st.bad_index;
+        continue;
+      }
+      Vec3<Q16_16> eye[3];
+      TrianglePiece pieces[kMaxPieces];
+      int n = 0;
+      bool flipped = false, clipped = false;
+      const PieceResult r =
+          source_pieces(vp, xf, mesh, tri, so.cull_backfaces, eye, pieces, &n, &flipped, &clipped);
+      int32_t first_row = 0;
+      if (r == PieceResult::degenerate) ++st.degenerate;
+      if (r != PieceResult::ok || !pieces_on_screen(vp, pieces, n, &first_row)) {
+        ++st.triangles_culled;
+        continue;
+      }
+      if (clipped) ++st.triangles_clipped;
+      ++st.triangles_drawn;
+      for (int i = 0; i < n; ++i) {
+        GeometryTriangle gt;
+        gt.screen = pieces[i].s;
+        gt.object = o;
+        gt.triangle = t;
+        gt.piece = static_cast<uint8_t>(i);
+        gt.clipped = clipped;
+        gt.back_face = flipped;
+        for (int k = 0; k < 3; ++k) {
+          gt.w_q16[k] = pieces[i].w_q16[k];
+          for (int j = 0; j < 3; ++j) gt.bary_q30[k][j] = pieces[i].bary_q30[k][j];
+        }
+        cb(ctx, gt);
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace fixel

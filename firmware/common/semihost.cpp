@@ -1,0 +1,74 @@
+// See semihost.hpp. The trap differs by core: BKPT 0xAB on M-profile (Thumb),
+// SVC 0x123456 in ARM state on the ARM926.
+#include "semihost.hpp"
+
+namespace fw::semihost {
+namespace {
+constexpr uint32_t kSysOpen = 0x01;
+constexpr uint32_t kSysWrite = 0x05;
+constexpr uint32_t kSysExitExtended = 0x20;
+constexpr uint32_t kAdpStoppedApplicationExit = 0x20026;
+
+uint32_t g_console = 0xFFFFFFFFu;  // semihosting handle of ":tt" for writing
+
+size_t zlen(const char* s) {
+  size_t n = 0;
+  while (s[n] != 0) ++n;
+  return n;
+}
+
+uint32_t console() {
+  if (g_console == 0xFFFFFFFFu) {
+    static const char kTt[] = ":tt";
+    // mode 4 = "w": QEMU maps ":tt" opened for writing to its console.
+    const uint32_t args[3] = {reinterpret_cast<uint32_t>(kTt), 4u, 3u};
+    g_console = call(kSysOpen, args);
+  }
+  return g_console;
+}
+}  // namespace
+
+uint32_t call(uint32_t op, const void* arg) {
+  register uint32_t r0 __asm__("r0") = op;
+  register const void* r1 __asm__("r1") = arg;
+#if defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M'
+  __asm__ volatile("bkpt 0xab" : "+r"(r0) : "r"(r1) : "memory");
+#else
+  __asm__ volatile("svc 0x123456" : "+r"(r0) : "r"(r1) : "memory");
+#endif
+  return r0;
+}
+
+void write(const char* s, size_t len) {
+  if (len == 0) return;
+  const uint32_t args[3] = {console(), reinterpret_cast<uint32_t>(s), static_cast<uint32_t>(len)};
+  call(kSysWrite, args);
+}
+
+void write(const char* zstring) { write(zstring, zlen(zstring)); }
+
+void write_dec(uint32_t v) {
+  char buf[10];
+  int n = 0;
+  do {
+    buf[9 - n] = static_cast<char>('0' + v % 10u);
+    v /= 10u;
+    ++n;
+  } while (v != 0);
+  write(buf + 10 - n, static_cast<size_t>(n));
+}
+
+void write_hex(uint32_t v, int digits) {
+  static const char kHex[] = "0123456789abcdef";
+  char buf[8];
+  if (digits > 8) digits = 8;
+  for (int i = 0; i < digits; ++i) buf[digits - 1 - i] = kHex[(v >> (4 * i)) & 0xFu];
+  write(buf, static_cast<size_t>(digits));
+}
+
+void exit(int status) {
+  const uint32_t args[2] = {kAdpStoppedApplicationExit, static_cast<uint32_t>(status)};
+  for (;;) call(kSysExitExtended, args);
+}
+
+}  // namespace fw::semihost

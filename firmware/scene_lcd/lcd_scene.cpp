@@ -1,0 +1,39 @@
+// versatilepb: renders firmware/scenes/lcd-scene.json (320x240, RGB565 little
+// endian: the PL110 reads 16-bit words from little-endian memory) with the
+// core's full-frame target (FramebufferSink) into the frame buffer that the
+// PL110 scans out.
+#include "fixel/framebuffer.hpp"
+#include "fixel/renderer.hpp"
+#include "app_config.hpp"
+#include "runtime.hpp"
+#include "scene_lcd_scene.hpp"
+#include "scene_util.hpp"
+#include "semihost.hpp"
+#include "stats_out.hpp"
+#include "versatilepb/pl110.hpp"
+
+namespace {
+namespace S = fw::scenes::lcd_scene;
+using namespace fw::versatilepb;
+static_assert(S::kWidth == kLcdWidth && S::kHeight == kLcdHeight, "the scene must match the LCD");
+constexpr uint16_t kMaxActive = fw::app::kLcdMaxActive;
+alignas(8) uint16_t g_frame[kLcdWidth * kLcdHeight];
+alignas(8) uint8_t g_arena[64 * 1024];
+}  // namespace
+
+int main() {
+  pl110_init(g_frame);
+  fixel::FramebufferSink fb(reinterpret_cast<uint8_t*>(g_frame), kLcdWidth, kLcdHeight, S::kFormat, kLcdWidth * 2);
+  const auto limits = fw::scene_limits(S::kWidth, S::kHeight, S::kFormat, S::kObjectCount, S::kVertexCount, S::kTriangleCount, kMaxActive);
+  fixel::Renderer renderer(limits, g_arena, sizeof g_arena);
+  if (!renderer.ok()) {
+    fw::semihost::write("FIXEL arena too small\n");
+    return 11;
+  }
+  fixel::RenderStats stats;
+  const bool ok = renderer.render(S::kScene, fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither), fb, &stats);
+  fw::report_stats("lcd", stats, ok);
+  if (!ok) return 12;
+  fw::report_memory();
+  fw::frame_done_and_idle();
+}

@@ -1,0 +1,71 @@
+// The subcommands behind fixel-sim, one function each (cmd_*.cpp), taking
+// parsed options. They throw InputError for bad input; run_cli maps that to
+// exit code 2.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "src/renderers.hpp"
+#include "src/scene.hpp"
+
+namespace fixel::host {
+
+struct CommonOptions {
+  std::optional<PixelFormat> format;  // --format
+  std::optional<Shading> shading;     // --shading
+  bool json = false;
+};
+
+struct RenderOptions : CommonOptions {
+  std::string scene, out = "render.png";
+  RendererKind renderer = RendererKind::fixed;
+  bool stats = false;
+};
+int cmd_render(const RenderOptions& o, std::ostream& out);
+
+struct CompareOptions : CommonOptions {
+  std::vector<std::string> scenes;
+  std::string outdir = "out";
+  bool write_files = true;
+};
+int cmd_compare(const CompareOptions& o, std::ostream& out, std::ostream& err);
+
+struct BenchOptions : CommonOptions {
+  std::vector<std::string> scenes;
+  int frames = 20;
+  std::string renderer = "both";  // fixed | float | both
+};
+int cmd_bench(const BenchOptions& o, std::ostream& out, std::ostream& err);
+
+struct PanelOptions {
+  std::string scene, board, out = "panel.png";
+  bool json = false;
+};
+int cmd_panel(const PanelOptions& o, std::ostream& out);
+std::string panel_board_list();
+
+int cmd_accuracy(bool json, std::ostream& out);
+
+// A progress line for sweeps over several scenes: drawn on stderr only when it
+// is a terminal, so logs and pipes stay quiet.
+class Progress {
+ public:
+  // Active when `total` > 1 and `terminal` (default: err is std::cerr on a tty).
+  Progress(std::ostream& err, size_t total);
+  Progress(std::ostream& err, size_t total, bool terminal);
+  void step(size_t index, const std::string& what);
+  void done();
+
+ private:
+  std::ostream& err_;
+  size_t total_;
+  bool active_;
+};
+
+// Applies --format / --shading to a loaded scene.
+void apply_overrides(LoadedScene& ls, const CommonOptions& o);
+
+}  // namespace fixel::host

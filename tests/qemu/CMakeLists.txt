@@ -1,0 +1,68 @@
+# QEMU board tests (label qemu). One host program, qemu_check, boots a firmware
+# ELF from the ARM sub-builds (cmake/FixelFirmwareBuilds.cmake) under
+# qemu-system-arm and checks it; each case below is one CTest test with a
+# timeout. A case reports SKIP (exit 77, CTest SKIP_RETURN_CODE: not counted
+# as passed) when qemu-system-arm or the toolchain is missing.
+file(GLOB _qemu_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(qemu_check ${_qemu_srcs})
+target_compile_options(qemu_check PRIVATE ${FIXEL_HOST_FLAGS})
+# firmware/common for the shared test patterns and scene code (freestanding headers).
+target_include_directories(qemu_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/firmware/common
+                           ${PROJECT_SOURCE_DIR}/host_sim)
+target_link_libraries(qemu_check PRIVATE fixel::core fixel::fixel_devsim fixel::fixel_host)
+
+set(_qemu "")
+if(FIXEL_QEMU_ARM)
+  set(_qemu ${FIXEL_QEMU_ARM})
+endif()
+set(_require "")
+if(FIXEL_FIRMWARE)
+  set(_require --require)
+endif()
+
+# fixel_qemu_test(<name> <case> <cpu> <elf name> [extra args...])
+function(fixel_qemu_test name case cpu elf)
+  set(elf_path "${CMAKE_BINARY_DIR}/arm/${cpu}/bin/${elf}.elf")
+  add_test(NAME qemu.${name}
+           COMMAND qemu_check ${case} --qemu "${_qemu}" --elf ${elf_path} ${_require} ${ARGN})
+  set_tests_properties(qemu.${name} PROPERTIES LABELS qemu TIMEOUT 60 SKIP_RETURN_CODE 77)
+endfunction()
+
+fixel_qemu_test(oled_pattern oled-pattern cortex-m3 oled_pattern)
+fixel_qemu_test(lcd_pattern lcd-pattern arm926ej-s lcd_pattern)
+fixel_qemu_test(microbit_lines_pattern lines-pattern cortex-m0 lines_pattern)
+fixel_qemu_test(microbit_hardfault fault cortex-m0 fault_probe)
+fixel_qemu_test(versatilepb_undefined_trap fault arm926ej-s arm_trap_probe --machine versatilepb)
+fixel_qemu_test(icount_m0_an385 icount cortex-m0 icount_check --machine mps2-an385)
+fixel_qemu_test(icount_m3_an385 icount cortex-m3 icount_check --machine mps2-an385)
+fixel_qemu_test(icount_m4_an386 icount cortex-m4 icount_check --machine mps2-an386)
+fixel_qemu_test(oled_panel_pattern oled-pattern cortex-m3 oled_panel_pattern)
+fixel_qemu_test(harness_timeout_kills timeout-kills cortex-m0 hang_probe)
+
+# Scene cases: the host renders the same generated scene data with the core.
+if(TARGET fixel_scene_data)
+  add_dependencies(qemu_check fixel_scene_data)
+  target_include_directories(qemu_check PRIVATE ${FIXEL_SCENE_DATA_DIR})
+  target_compile_definitions(qemu_check PRIVATE FIXEL_HAVE_SCENES=1)
+else()
+  target_compile_definitions(qemu_check PRIVATE FIXEL_HAVE_SCENES=0)
+endif()
+fixel_qemu_test(oled_sphere oled-scene cortex-m3 oled_sphere)
+fixel_qemu_test(oled_torus oled-torus cortex-m3 oled_torus)
+fixel_qemu_test(lcd_scene lcd-scene arm926ej-s lcd_scene)
+fixel_qemu_test(microbit_s1_lines lines-scene cortex-m0 lines_scene)
+# The same M0 line-streaming app on the mps2-an385 model (4 MiB RAM).
+fixel_qemu_test(m0_s1_lines_on_mps2 lines-scene cortex-m0 lines_scene_mps2 --machine mps2-an385)
+fixel_qemu_test(bench_m0_an385 bench cortex-m0 bench --machine mps2-an385 --label M0-Os)
+fixel_qemu_test(bench_m0_o2_an385 bench cortex-m0-o2 bench --machine mps2-an385 --label M0-O2)
+fixel_qemu_test(bench_m3_an385 bench cortex-m3 bench --machine mps2-an385 --label M3)
+fixel_qemu_test(bench_m4_an386 bench cortex-m4 bench --machine mps2-an386 --label M4)
+# No QEMU: the generated scene constants render exactly like host_sim's own
+# conversion of the same JSON (so the firmware pictures equal fixel-sim's).
+add_test(NAME qemu.scenegen_matches_fixel_sim
+         COMMAND qemu_check scenegen-matches-fixel-sim --scenes ${PROJECT_SOURCE_DIR}/firmware/scenes
+                 --s1 ${PROJECT_SOURCE_DIR}/host_sim/scenes/s1-sphere.json)
+set_tests_properties(qemu.scenegen_matches_fixel_sim PROPERTIES LABELS qemu TIMEOUT 120 SKIP_RETURN_CODE 77)
+# No QEMU: the decoders accept exact images only.
+add_test(NAME qemu.decode_selftest COMMAND qemu_check decode-selftest)
+set_tests_properties(qemu.decode_selftest PROPERTIES LABELS qemu TIMEOUT 60)

@@ -1,0 +1,64 @@
+// Runs one qemu-system-arm guest for a test: starts it with a QMP socket in a
+// private temp directory, collects its console output (semihosting text goes
+// to QEMU's stderr, merged with stdout here), waits for marker lines, takes
+// screendumps through QMP, and always kills QEMU and removes the temp
+// directory when the object goes away (also if the test itself is killed:
+// the child gets PR_SET_PDEATHSIG). Host-only test support code.
+#pragma once
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace fixel::qemu {
+
+struct Options {
+  std::string qemu;                // path of qemu-system-arm
+  std::string machine;             // -M
+  std::string kernel;              // -kernel ELF
+  std::vector<std::string> extra;  // more arguments (-m 64, -icount shift=0, ...)
+  bool qmp = false;                // open a QMP socket (needed for screendump)
+  double timeout_s = 30;           // hard limit for the whole run
+};
+
+class Process {
+ public:
+  explicit Process(const Options& opt);
+  ~Process();
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  // Waits until a console line starting with `prefix` has arrived (returns it)
+  // or the guest exits / the deadline passes (returns false).
+  bool wait_for_line(const std::string& prefix, std::string* line);
+  // Waits for QEMU to exit; returns its exit status, or -1 on timeout or when
+  // it died from a signal. Kills QEMU on timeout.
+  int wait_exit();
+  // QMP screendump into `path` (PPM). False with a message on error.
+  bool screendump(const std::string& path, std::string* error);
+  // Asks QEMU to quit (QMP) and reaps it; kills it if it does not go.
+  void quit();
+
+  const std::string& output() const { return out_; }
+  const std::string& tempdir() const { return dir_; }
+  double seconds_left() const;
+  pid_t pid() const { return pid_; }
+
+ private:
+  bool pump(double max_wait_s);  // reads output; false once QEMU closed it
+  bool qmp_connect(std::string* error);
+  bool qmp_command(const std::string& json, std::string* reply, std::string* error);
+  void kill_now();
+
+  Options opt_;
+  std::string dir_;
+  std::string out_;
+  size_t scanned_ = 0;
+  pid_t pid_ = -1;
+  int out_fd_ = -1;
+  int qmp_fd_ = -1;
+  std::string qmp_buf_;
+  int status_ = -2;  // -2 running, else exit status or -1
+  double deadline_ = 0;
+};
+
+}  // namespace fixel::qemu
