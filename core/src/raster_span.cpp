@@ -198,8 +198,23 @@ inline int32_t cos_of(int32_t v, ScaleFactor r) noexcept {
   return neg ? -m : m;
 }
 
+// Modular int64 arithmetic for the forward differences below. normal_run bounds the normal
+// at the run's pixels (< 2^30 per component), so every dot and |u|^2 used there fits int64,
+// but the differences need not: |du| reaches 2^31 on a 2-pixel run and du.du 3 * 2^62
+// (found by fuzz.raster). Modular sums are exact wherever the value used is in range.
+inline int64_t wrap_add(int64_t a, int64_t b) noexcept {
+  return static_cast<int64_t>(static_cast<uint64_t>(a) + static_cast<uint64_t>(b));
+}
+inline int64_t wrap_mul(int64_t a, int64_t b) noexcept {
+  return static_cast<int64_t>(static_cast<uint64_t>(a) * static_cast<uint64_t>(b));
+}
+inline int64_t wrap_dot(const int64_t u[3], const int64_t v[3]) noexcept {
+  return wrap_add(wrap_add(wrap_mul(u[0], v[0]), wrap_mul(u[1], v[1])), wrap_mul(u[2], v[2]));
+}
+
 inline int64_t dot_q30(const int64_t u[3], const Vec3<Q2_30>& l) noexcept {
-  return u[0] * l.x.raw + u[1] * l.y.raw + u[2] * l.z.raw;
+  const int64_t v[3] = {l.x.raw, l.y.raw, l.z.raw};
+  return wrap_dot(u, v);
 }
 
 template <class W>
@@ -221,20 +236,20 @@ void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t x0,
     }
   }
   int64_t dv = dot_q30(run.u0, fs.v), ddv = dot_q30(run.du, fs.v);
-  int64_t uu = run.u0[0] * run.u0[0] + run.u0[1] * run.u0[1] + run.u0[2] * run.u0[2];
-  const int64_t udu = run.u0[0] * run.du[0] + run.u0[1] * run.du[1] + run.u0[2] * run.du[2];
-  const int64_t dudu = run.du[0] * run.du[0] + run.du[1] * run.du[1] + run.du[2] * run.du[2];
-  int64_t d1 = 2 * udu + dudu;
-  const int64_t d2 = 2 * dudu;
+  int64_t uu = wrap_dot(run.u0, run.u0);
+  const int64_t udu = wrap_dot(run.u0, run.du);
+  const int64_t dudu = wrap_dot(run.du, run.du);
+  int64_t d1 = wrap_add(wrap_add(udu, udu), dudu);
+  const int64_t d2 = wrap_add(dudu, dudu);
   for (int32_t x = x0; x < x1; ++x) {
     if (x != x0) {  // step to x (never past the run's last pixel: the bounds hold only inside)
       for (int i = 0; i < nl; ++i) {
-        dl[i] += ddl[i];
-        if (blinn) dh[i] += ddh[i];
+        dl[i] = wrap_add(dl[i], ddl[i]);
+        if (blinn) dh[i] = wrap_add(dh[i], ddh[i]);
       }
-      dv += ddv;
-      uu += d1;
-      d1 += d2;
+      dv = wrap_add(dv, ddv);
+      uu = wrap_add(uu, d1);
+      d1 = wrap_add(d1, d2);
     }
     const ScaleFactor r = rsqrt60(static_cast<uint64_t>(uu < 0 ? 0 : uu));
     FastAccum acc = fast_begin(fs);
