@@ -138,7 +138,11 @@ constexpr int32_t shift_round_sat32(int64_t v, int s) noexcept {
 template <int S>
 constexpr int32_t round_shift_sat32(int64_t v) noexcept {
   static_assert(S > 0 && S < 63, "shift in [1, 62]");
-  return saturate<int32_t>((v + (int64_t{1} << (S - 1))) >> S);
+  constexpr int64_t bias = int64_t{1} << (S - 1);
+  // Out-of-contract input (an already saturated INT64_MAX, found by fuzz.raster) saturates
+  // instead of overflowing the bias add.
+  if (v > INT64_MAX - bias) return INT32_MAX;
+  return saturate<int32_t>((v + bias) >> S);
 }
 // round(a * b / 2^S) saturated to int32 (round half up).
 template <int S>
