@@ -4,9 +4,11 @@
 // `apt-get download` into <build>/fbdev-qemu/ and cached there) under
 // qemu-system-x86_64 with vga=0x314 (vesafb, 800x600, 16 bpp) and an
 // initramfs of busybox-static plus fixel-fbdev-demo (static). The demo
-// streams a test frame through FbPanel into /dev/fb0; this program takes the
-// QEMU monitor's screendump and compares every pixel with the same frame
-// packed on the host, exactly (the 5/6/5 bits of each channel; the PPM's
+// renders the demo scene (fb_scene.hpp: host_sim/scenes/default.json at
+// 800x600) with the fixed-point core through FbPanel into /dev/fb0; this
+// program takes the QEMU monitor's screendump and compares every pixel with
+// its own render of the same scene (the same fbscene::render call, into a
+// memory frame buffer), exactly: the 5/6/5 bits of each channel (the PPM's
 // low bits are QEMU's expansion). Exit 0 = identical, 1 = different or
 // broken, 77 = skipped (no qemu, busybox, cpio or kernel package): CTest
 // reports SKIP_RETURN_CODE 77 as "not run", never as passed.
@@ -29,6 +31,8 @@
 #include <thread>
 #include <vector>
 
+#include "fbdev/fb_scene.hpp"
+#include "fixel/framebuffer.hpp"
 #include "fixel/pixel_format.hpp"
 
 namespace fs = std::filesystem;
@@ -114,17 +118,13 @@ bool monitor(const std::string& sock, const std::string& cmd) {
   return ok;
 }
 
-// The frame fixel-fbdev-demo draws, packed exactly as it packs it.
-std::vector<uint8_t> expected_frame(uint32_t w, uint32_t h) {
-  std::vector<uint8_t> out(line_bytes(PixelFormat::rgb565_le, w) * h);
-  std::vector<PixelRgb8> px(w);
-  for (uint32_t y = 0; y < h; ++y) {
-    for (uint32_t x = 0; x < w; ++x)
-      px[x] = PixelRgb8{static_cast<uint8_t>(x * 255 / (w - 1)), static_cast<uint8_t>(y * 255 / (h - 1)),
-                        static_cast<uint8_t>((x ^ y) & 0xFF)};
-    pack_span(PixelFormat::rgb565_le, px.data(), w, out.data() + y * w * 2, 0, y, false);
-  }
-  return out;
+// The host's render of the scene fixel-fbdev-demo draws: the same call, into memory.
+bool expected_frame(std::vector<uint8_t>* out, RenderStats* st) {
+  const uint16_t w = boards::fbscene::width(), h = boards::fbscene::height();
+  const size_t stride = line_bytes(PixelFormat::rgb565_le, w);
+  out->assign(stride * h, 0);
+  FramebufferSink sink(out->data(), w, h, PixelFormat::rgb565_le, stride);
+  return boards::fbscene::render(sink, PixelFormat::rgb565_le, st) && sink.done();
 }
 
 }  // namespace
@@ -195,9 +195,12 @@ int main(int argc, char** argv) {
   }
   const auto done = log.find("FIXEL-FB-DONE");
   if (done == std::string::npos) { stop(); return fail("guest reported: " + log.substr(log.find("FIXEL-"), 300)); }
-  unsigned w = 0, h = 0, bpp = 0, stride = 0;
-  std::sscanf(log.c_str() + done, "FIXEL-FB-DONE %u %u %u %u", &w, &h, &bpp, &stride);
-  std::printf("guest /dev/fb0: %ux%u, %u bpp, stride %u\n", w, h, bpp, stride);
+  unsigned w = 0, h = 0, bpp = 0, stride = 0, covered = 0, drawn = 0;
+  std::sscanf(log.c_str() + done, "FIXEL-FB-DONE %u %u %u %u %u %u", &w, &h, &bpp, &stride, &covered, &drawn);
+  std::printf("guest /dev/fb0: %ux%u, %u bpp, stride %u; the guest's render covered %u pixels with %u triangles "
+              "(%.1f s after boot started)\n",
+              w, h, bpp, stride, covered, drawn,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (!monitor(sock, "screendump " + dump.string())) { stop(); return fail("cannot talk to the QEMU monitor"); }
   for (int i = 0; i < 40 && (!fs::exists(dump) || fs::file_size(dump) < 15); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -214,13 +217,27 @@ int main(int argc, char** argv) {
     return fail("screendump is not an 800x600 P6 PPM");
   const uint8_t* rgb = reinterpret_cast<const uint8_t*>(ppm.data()) + off + 1;
   if (ppm.size() < static_cast<size_t>(off + 1) + size_t(w) * h * 3) return fail("screendump truncated");
-  const auto want = expected_frame(w, h);
-  size_t bad = 0;
+  std::vector<uint8_t> want;
+  RenderStats st{};
+  if (!expected_frame(&want, &st)) return fail("the host render of the demo scene failed");
+  if (w != boards::fbscene::width() || h != boards::fbscene::height()) return fail("scene and screen sizes differ");
+  std::printf("host render: %u pixels covered, %u triangles drawn, renderer RAM %u bytes\n",
+              unsigned{st.pixels_covered}, unsigned{st.triangles_drawn}, unsigned{st.ram_bytes});
+  if (st.pixels_covered != covered || st.triangles_drawn != drawn) return fail("guest and host render stats differ");
+  if (st.pixels_covered < 10000) return fail("the scene covers almost nothing: not a useful comparison");
+  size_t bad = 0, first = 0;
+  std::string host_ppm = "P6 " + std::to_string(w) + " " + std::to_string(h) + " 255\n";
   for (size_t i = 0; i < size_t(w) * h; ++i) {
     const uint16_t v = static_cast<uint16_t>(want[2 * i] | (want[2 * i + 1] << 8));
     const unsigned r5 = v >> 11, g6 = (v >> 5) & 63, b5 = v & 31;
-    bad += (rgb[3 * i] >> 3) != r5 || (rgb[3 * i + 1] >> 2) != g6 || (rgb[3 * i + 2] >> 3) != b5;
+    const bool differs = (rgb[3 * i] >> 3) != r5 || (rgb[3 * i + 1] >> 2) != g6 || (rgb[3 * i + 2] >> 3) != b5;
+    if (differs && bad++ == 0) first = i;
+    for (unsigned c : {r5 << 3 | r5 >> 2, g6 << 2 | g6 >> 4, b5 << 3 | b5 >> 2}) host_ppm += static_cast<char>(c);
   }
   std::printf("%zu of %u pixels differ from the host frame\n", bad, w * h);
+  if (bad != 0) {
+    std::ofstream(work / "host.ppm", std::ios::binary) << host_ppm;  // next to screen.ppm, for a look
+    std::printf("first at (%zu, %zu); the host frame is in %s\n", first % w, first / w, (work / "host.ppm").c_str());
+  }
   return bad == 0 ? 0 : 1;
 }

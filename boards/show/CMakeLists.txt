@@ -13,24 +13,8 @@ add_executable(fixel-show fixel_show.cpp)
 target_compile_options(fixel-show PRIVATE ${FIXEL_HOST_FLAGS})
 target_link_libraries(fixel-show PRIVATE fixel_board_show fixel::fixel_host CLI11::CLI11)
 
-# The statically linked program the fbdev test boots in a real kernel. Built
-# from sources without sanitizers (a static binary cannot carry ASan).
-set(_core ${PROJECT_SOURCE_DIR}/core/src)
-add_executable(fixel-fbdev-demo fbdev_demo.cpp ../fbdev/fb_panel.cpp ../fbdev/fb_device.cpp
-               ${_core}/pixel_format.cpp ${_core}/display/panel.cpp ${_core}/display/init_seq.cpp)
-target_include_directories(fixel-fbdev-demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${PROJECT_SOURCE_DIR}/core/include)
-target_compile_options(fixel-fbdev-demo PRIVATE ${FIXEL_HOST_FLAGS} -fno-sanitize=all)
-target_link_options(fixel-fbdev-demo PRIVATE -fno-sanitize=all -static)
-
-add_executable(fixel-fbdev-qemu-test ../fbdev/qemu_fbdev_test.cpp)
-target_compile_options(fixel-fbdev-qemu-test PRIVATE ${FIXEL_HOST_FLAGS})
-target_link_libraries(fixel-fbdev-qemu-test PRIVATE fixel::core)
-add_test(NAME driver.fbdev_qemu
-         COMMAND fixel-fbdev-qemu-test $<TARGET_FILE:fixel-fbdev-demo> ${CMAKE_BINARY_DIR}/fbdev-qemu)
-set_tests_properties(driver.fbdev_qemu PROPERTIES
-                     LABELS driver SKIP_RETURN_CODE 77 TIMEOUT 240)
-
-# fixel-sim panel (host_sim/cli) shows a render on a board's simulated panel.
-if(TARGET fixel-sim)
-  target_link_libraries(fixel-sim PRIVATE fixel_board_show)
+# fixel-sim panel (host_sim/src/cmd_panel.cpp, in fixel_host) shows a render on
+# any board of boards.json through its simulated link.
+if(TARGET fixel_host)
+  target_link_libraries(fixel_host PUBLIC fixel_board_show)
 endif()

@@ -15,3 +15,13 @@ if(FIXEL_WITH_GPIOD)
   target_link_libraries(fixel_board_spidev PRIVATE PkgConfig::GPIOD)
 endif()
 fixel_register_board_lib(fixel_board_spidev)
+
+# driver.gpiod_v2: the libgpiod v2 path compiled, linked and run against a real
+# libgpiod 2.x fetched from Debian into the build tree (gpiod-v2-check.cmake).
+# Needs the v1 build's compile command (compile_commands.json) to start from.
+if(FIXEL_WITH_GPIOD AND FIXEL_TESTS)
+  add_test(NAME driver.gpiod_v2
+           COMMAND ${CMAKE_COMMAND} -DBIN=${CMAKE_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_BINARY_DIR}/gpiod-v2 -P ${CMAKE_CURRENT_SOURCE_DIR}/gpiod-v2-check.cmake)
+  set_tests_properties(driver.gpiod_v2 PROPERTIES LABELS driver SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 240)
+endif()

@@ -2,6 +2,7 @@
 
 #include <gpiod.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <map>
@@ -63,10 +64,11 @@ class GpiodV2 final : public GpioPort {
  public:
   GpiodV2(gpiod_chip* c, gpiod_line_request* r) : chip_(c), req_(r) {}
   ~GpiodV2() override {
-    gpiod_line_request_release(req_);
+    if (req_) gpiod_line_request_release(req_);
     gpiod_chip_close(chip_);
   }
   int set(int line, bool value) override {
+    if (!req_ || line < 0) return -EINVAL;  // no line requested (v1 also refuses unknown lines)
     const int rc = gpiod_line_request_set_value(req_, static_cast<unsigned int>(line),
                                                 value ? GPIOD_LINE_VALUE_ACTIVE : GPIOD_LINE_VALUE_INACTIVE);
     return rc < 0 ? -errno : 0;
@@ -84,8 +86,13 @@ std::unique_ptr<GpioPort> open_gpiod_lines(const std::string& chip, const std::v
     *why = chip_path(chip) + ": " + std::strerror(errno);
     return nullptr;
   }
+  // Unique offsets: a board may name one line twice (v1 kept a map); -1 = no line.
   std::vector<unsigned int> offsets;
-  for (int l : lines) if (l >= 0) offsets.push_back(static_cast<unsigned int>(l));
+  for (int l : lines)
+    if (l >= 0 && std::find(offsets.begin(), offsets.end(), static_cast<unsigned int>(l)) == offsets.end())
+      offsets.push_back(static_cast<unsigned int>(l));
+  // libgpiod 2.x refuses a request of zero lines (EINVAL); v1 opened the chip alone.
+  if (offsets.empty()) return std::make_unique<GpiodV2>(c, nullptr);
   gpiod_line_settings* s = gpiod_line_settings_new();
   gpiod_line_config* lc = gpiod_line_config_new();
   gpiod_request_config* rc = gpiod_request_config_new();

@@ -72,6 +72,30 @@ bool make_viewport(const Camera& cam, int32_t width, int32_t height, Viewport* o
   return true;
 }
 
+// Fills normal_m as the rotation of a rotation-times-uniform-scale linear part (see
+// ObjectXform). Entries are taken as Q16.8 so that the squared norms fit int64.
+static bool make_rigid_normal_matrix(ObjectXform& x) noexcept {
+  int64_t l[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) l[i][j] = x.modelview.m[i][j].raw / 256;
+  int64_t gram[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) gram[i][j] = l[i][0] * l[j][0] + l[i][1] * l[j][1] + l[i][2] * l[j][2];
+  const int64_t n = gram[0][0];
+  if (n < (int64_t{1} << 12)) return false;  // scale below 1/4: let the general path decide
+  const int64_t tol = n >> 12;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int64_t want = i == j ? n : 0;
+      if (abs64(gram[i][j] - want) > tol) return false;
+    }
+  const ScaleFactor inv = rsqrt_q(static_cast<uint64_t>(n), 16);  // 1 / scale
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) x.normal_m[i][j] = mul_scale(x.modelview.m[i][j].raw, 16, inv, 30);
+  x.rigid = true;
+  return true;
+}
+
 ObjectXform make_object_xform(const Mat4<Q16_16>& view, const Mat4<Q16_16>& model) noexcept {
   Mat4<Q16_16> v = view, m = model;
   for (int j = 0; j < 4; ++j) {
@@ -80,6 +104,7 @@ ObjectXform make_object_xform(const Mat4<Q16_16>& view, const Mat4<Q16_16>& mode
   }
   ObjectXform x{};
   x.modelview = mul<Q16_16>(v, m);
+  if (make_rigid_normal_matrix(x)) return x;
   int64_t cof[3][3];
   int64_t big = 0;
   for (int i = 0; i < 3; ++i) {
@@ -112,8 +137,25 @@ Vec3<Q16_16> eye_position(const ObjectXform& x, MeshPosition p) noexcept {
   return {r[0], r[1], r[2]};
 }
 
+Q16_16 eye_depth(const ObjectXform& x, MeshPosition p) noexcept {
+  int64_t s = int64_t{x.modelview.m[2][3].raw} * 4096;
+  s += int64_t{x.modelview.m[2][0].raw} * p.x.raw;
+  s += int64_t{x.modelview.m[2][1].raw} * p.y.raw;
+  s += int64_t{x.modelview.m[2][2].raw} * p.z.raw;
+  return Q16_16::from_raw(shift_round_sat32(s, 12));
+}
+
 Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept {
   const int32_t c[3] = {n.x.raw, n.y.raw, n.z.raw};
+  if (x.rigid) {  // a rotation (Q2.30) of a unit Q1.15 normal: Q3.45 -> Q2.30
+    Q2_30 r[3];
+    for (int i = 0; i < 3; ++i) {
+      const int64_t s = int64_t{x.normal_m[i][0]} * c[0] + int64_t{x.normal_m[i][1]} * c[1] +
+                        int64_t{x.normal_m[i][2]} * c[2];
+      r[i] = Q2_30::from_raw(shift_round_sat32(s, 15));
+    }
+    return {r[0], r[1], r[2]};
+  }
   int64_t v[3];
   int64_t big = 0;
   for (int i = 0; i < 3; ++i) {

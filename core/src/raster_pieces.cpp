@@ -18,26 +18,98 @@ void swap_vertices_1_2(TrianglePiece& p) noexcept {
   }
 }
 
+// Walk of edge e from row y: see EdgeWalk. r = E at the centre of pixel 0 of row y.
+EdgeWalk make_walk(const EdgeFn& e, int64_t r, int32_t need) noexcept {
+  EdgeWalk w{};
+  if (e.a > 0) {  // left: x = ceil((need - r) / d); per row the numerator drops by 16B
+    const int64_t d = int64_t{e.a} * 16, n = need - r;
+    const int64_t x = ceil_div(n, d);
+    w.x = static_cast<int32_t>(x);
+    w.f = static_cast<int32_t>(d - 1 - (x * d - n));
+    const int64_t t = -int64_t{e.b} * 16, q = floor_div(t, d);
+    w.qs = static_cast<int32_t>(q);
+    w.rs = static_cast<int32_t>(t - q * d);
+    w.d = static_cast<int32_t>(d);
+  } else {  // right: x = floor((r - need) / d) + 1; per row the numerator grows by 16B
+    const int64_t d = -int64_t{e.a} * 16, m = r - need;
+    const int64_t x = floor_div(m, d);
+    w.x = static_cast<int32_t>(x + 1);
+    w.f = static_cast<int32_t>(m - x * d);
+    const int64_t t = int64_t{e.b} * 16, q = floor_div(t, d);
+    w.qs = static_cast<int32_t>(q);
+    w.rs = static_cast<int32_t>(t - q * d);
+    w.d = static_cast<int32_t>(d);
+  }
+  return w;
+}
+
 }  // namespace
 
-void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y) noexcept {
+// Ranges: |A|, |B| < 2^16 and |r| < 2^34 (coordinates < 2^15 in Q.4), so d < 2^21, |qs|
+// <= 2^16 and x stays within +-2^30 over the <= 2^11 rows of a target: all int32.
+void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y, int vertex_of_walk[3]) noexcept {
   const TriangleEdges e = make_edges(s);
-  a.top_left = 0;
   const int64_t py = pixel_centre_q4(y);
+  int lefts[2] = {0, 0}, rights[2] = {0, 0}, nl = 0, nr = 0, horizontal = -1;
   for (int k = 0; k < 3; ++k) {
-    a.a16[k] = e.e[k].a * 16;
-    a.b16[k] = e.e[k].b * 16;
-    a.r[k] = int64_t{e.e[k].a} * 8 + int64_t{e.e[k].b} * py + e.e[k].c;
-    if (e.e[k].top_left) a.top_left = static_cast<uint8_t>(a.top_left | (1u << k));
+    if (e.e[k].a > 0) {
+      lefts[nl++ & 1] = k;
+    } else if (e.e[k].a < 0) {
+      rights[nr++ & 1] = k;
+    } else {
+      horizontal = k;
+    }
   }
-  for (int k = 0; k < 3; ++k) a.z[k] = s.v[k].z_q28;
+  int order[3] = {lefts[0], nl == 2 ? lefts[1] : rights[0], nl == 2 ? rights[0] : (nr == 2 ? rights[1] : 0)};
+  const int walks = horizontal >= 0 ? 2 : 3;
+  if (horizontal >= 0) order[2] = horizontal;
+  for (int i = 0; i < 3; ++i) {
+    const EdgeFn& f = e.e[order[i]];
+    const int64_t r = int64_t{f.a} * 8 + int64_t{f.b} * py + f.c;
+    if (i < walks) {
+      a.walk[i] = make_walk(f, r, f.top_left ? 0 : 1);
+    } else {
+      a.walk[2] = EdgeWalk{};
+      a.walk[2].x = static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(r)));
+      a.walk[2].f = static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(r) >> 32));
+      a.walk[2].qs = f.b * 16;
+    }
+  }
+  a.layout = static_cast<uint8_t>(nl | (walks << 2));
+  for (int i = 0; i < 3; ++i) {
+    if (!e.e[order[i]].top_left) a.layout = static_cast<uint8_t>(a.layout | (1u << (4 + i)));
+    if (vertex_of_walk != nullptr) vertex_of_walk[i] = order[i];
+  }
+  // Weight i belongs to walk i, i.e. to vertex order[i] (edge k is opposite vertex k).
+  uint32_t zmax = 1;
+  for (int i = 0; i < 3; ++i) {
+    a.z[i] = s.v[order[i]].z_q28;
+    if (a.z[i] > zmax) zmax = a.z[i];
+  }
+  // E_k <= area2 at covered pixels: E_k z_k < 2^(bits(area2) + bits(zmax)).
   const int64_t area = signed_area2(s.v[0], s.v[1], s.v[2]);
-  int64_t dz = 0;
-  for (int k = 0; k < 3; ++k) dz += int64_t{a.a16[k]} * s.v[k].z_q28;
-  a.dzdx = saturate<int32_t>(div_round64(dz, area));
+  const int bits = (64 - __builtin_clzll(static_cast<uint64_t>(area | 1))) + (32 - __builtin_clz(zmax));
+  a.weight_shift = static_cast<uint8_t>(bits > 31 ? bits - 31 : 0);
   int32_t y0 = 0, y1 = 0;
   row_range(s, &y0, &y1);
   a.y_end = static_cast<int16_t>(y1 > 32767 ? 32767 : y1);
+}
+
+void edge_values(const ActiveTriangle& a, int32_t x, int64_t e[3]) noexcept {
+  const int nl = n_left(a);
+  const EdgeWalk& w0 = a.walk[0];
+  const EdgeWalk& w1 = a.walk[1];
+  const EdgeWalk& w2 = a.walk[2];
+  e[0] = edge_need(a, 0) + int64_t{w0.d} * (x - w0.x) + (w0.d - 1 - w0.f);  // walk 0 is a left edge
+  e[1] = nl == 2 ? edge_need(a, 1) + int64_t{w1.d} * (x - w1.x) + (w1.d - 1 - w1.f)
+                 : edge_need(a, 1) + int64_t{w1.d} * (w1.x - 1 - x) + w1.f;
+  e[2] = n_walk(a) == 2 ? horizontal_value(a) : edge_need(a, 2) + int64_t{w2.d} * (w2.x - 1 - x) + w2.f;
+}
+
+void edge_steps(const ActiveTriangle& a, int32_t de[3]) noexcept {
+  de[0] = a.walk[0].d;
+  de[1] = n_left(a) == 2 ? a.walk[1].d : -a.walk[1].d;
+  de[2] = n_walk(a) == 2 ? 0 : -a.walk[2].d;
 }
 
 PieceResult make_pieces(const Viewport& vp, const Vec3<Q16_16> eye[3], const ScreenVertex sv[3],

@@ -8,10 +8,6 @@ constexpr int64_t abs64(int64_t v) noexcept { return v < 0 ? -v : v; }
 
 int bit_length64(uint64_t v) noexcept { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
 
-inline int64_t edge_at(const ActiveTriangle& a, int k, int32_t x) noexcept {
-  return a.r[k] + int64_t{a.a16[k]} * x;
-}
-
 inline uint32_t threshold(const SpanContext& c, int32_t x, int32_t y) noexcept {
   return c.dither ? dither_threshold(static_cast<uint32_t>(x), static_cast<uint32_t>(y))
                   : kRoundThreshold;
@@ -32,17 +28,73 @@ constexpr QuantLut kQ6 = make_lut(63);
 // Pixel writers for the span loops: the format switch is hoisted out of the pixel loop.
 // Undithered 16-bit formats (the common panel case) and RGB888 are written directly; every
 // other case goes through pack_pixel.
+// The four 16-bit formats: each 8-bit channel's share of the output value, rounded to
+// 5/6 bits (exactly quantize8 with kRoundThreshold), shifted into place and byte-ordered
+// for a native 16-bit store, so a pixel is three loads, two ORs and one store.
+struct Lut565 {
+  uint16_t r[256], g[256], b[256];
+};
+constexpr uint16_t to_memory_order(uint32_t v, bool big_endian) noexcept {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+  const bool swap = !big_endian;
+#else
+  const bool swap = big_endian;
+#endif
+  return static_cast<uint16_t>(swap ? ((v >> 8) | (v << 8)) & 0xFFFFu : v);
+}
+constexpr Lut565 make_565(bool big_endian, bool bgr) noexcept {
+  Lut565 l{};
+  for (uint32_t i = 0; i < 256; ++i) {
+    const uint32_t q5 = kQ5.v[i], q6 = kQ6.v[i];
+    l.r[i] = to_memory_order(bgr ? q5 : q5 << 11, big_endian);
+    l.g[i] = to_memory_order(q6 << 5, big_endian);
+    l.b[i] = to_memory_order(bgr ? q5 << 11 : q5, big_endian);
+  }
+  return l;
+}
+// Indexed by PixelFormat (rgb565_be, rgb565_le, bgr565_be, bgr565_le are 0..3).
+constexpr Lut565 kLut565[4] = {make_565(true, false), make_565(false, false), make_565(true, true),
+                               make_565(false, true)};
+
 struct Writer565 {
   uint8_t* line;
-  bool big_endian, bgr;
+  const Lut565* lut;
   void put(int32_t x, uint32_t r, uint32_t g, uint32_t b) const noexcept {
-    const uint32_t hi = bgr ? b : r, lo = bgr ? r : b;
-    const uint32_t v = (uint32_t{kQ5.v[hi]} << 11) | (uint32_t{kQ6.v[g]} << 5) | kQ5.v[lo];
+    const uint16_t v = static_cast<uint16_t>(lut->r[r] | lut->g[g] | lut->b[b]);
+    __builtin_memcpy(line + 2 * x, &v, 2);
+  }
+  // n pixels from x: channels 8.16 (+ 0.5 folded in) stepped linearly. The values stay in
+  // [0, 256 << 16) (shade_gouraud), so unsigned modular steps are exact and index directly.
+  void run(int32_t x, int32_t n, uint32_t r, uint32_t g, uint32_t b, uint32_t dr, uint32_t dg,
+           uint32_t db) const noexcept {
+    const uint16_t *lr = lut->r, *lg = lut->g, *lb = lut->b;
     uint8_t* p = line + 2 * x;
-    p[big_endian ? 0 : 1] = static_cast<uint8_t>(v >> 8);
-    p[big_endian ? 1 : 0] = static_cast<uint8_t>(v & 0xFFu);
+    uint8_t* const end = p + 2 * n;
+    for (; p != end; p += 2) {
+      const uint16_t v = static_cast<uint16_t>(lr[r >> 16] | lg[g >> 16] | lb[b >> 16]);
+      __builtin_memcpy(p, &v, 2);
+      r += dr;
+      g += dg;
+      b += db;
+    }
   }
 };
+
+// The generic linear run for the writers without a specialised one.
+template <class W>
+inline void run_of(const W& out, int32_t x, int32_t n, uint32_t r, uint32_t g, uint32_t b, uint32_t dr,
+                   uint32_t dg, uint32_t db) noexcept {
+  for (int32_t i = 0; i < n; ++i) {
+    out.put(x + i, r >> 16, g >> 16, b >> 16);
+    r += dr;
+    g += dg;
+    b += db;
+  }
+}
+inline void run_of(const Writer565& out, int32_t x, int32_t n, uint32_t r, uint32_t g, uint32_t b,
+                   uint32_t dr, uint32_t dg, uint32_t db) noexcept {
+  out.run(x, n, r, g, b, dr, dg, db);
+}
 struct Writer888 {
   uint8_t* line;
   void put(int32_t x, uint32_t r, uint32_t g, uint32_t b) const noexcept {
@@ -67,61 +119,80 @@ struct WriterAny {
 // and their per-pixel slopes. Values < 2^61 (E_k <= area2 < 2^33, z < 2^28 + 1).
 inline void weights(const ActiveTriangle& a, bool affine, int32_t x, int64_t w[3],
                     int64_t dw[3]) noexcept {
+  int64_t e[3];
+  int32_t de[3];
+  edge_values(a, x, e);
+  edge_steps(a, de);
   for (int k = 0; k < 3; ++k) {
-    const int64_t e = edge_at(a, k, x);
-    w[k] = affine ? e : e * a.z[k];
-    dw[k] = affine ? a.a16[k] : int64_t{a.a16[k]} * a.z[k];
+    w[k] = affine ? e[k] : e[k] * a.z[k];
+    dw[k] = affine ? de[k] : int64_t{de[k]} * a.z[k];
   }
 }
 
-// Gouraud colour at pixel x: 8-bit channels with 16 fraction bits (perspective-correct).
-void gouraud_at(const ActiveTriangle& a, bool affine, int32_t x, int32_t out[3]) noexcept {
-  int64_t w[3], dw[3];
-  weights(a, affine, x, w, dw);
-  int64_t big = abs64(w[0]) + abs64(w[1]) + abs64(w[2]);
-  const int sh = bit_length64(static_cast<uint64_t>(big)) > 30 ? bit_length64(static_cast<uint64_t>(big)) - 30 : 0;
-  int64_t sum = 0;
-  for (int k = 0; k < 3; ++k) {
-    w[k] >>= sh;
-    sum += w[k];
-  }
-  for (int c = 0; c < 3; ++c) {
-    if (sum <= 0) {
-      out[c] = static_cast<int32_t>(a.v.color[0][c]) * 510;
-      continue;
+// Gouraud colour along a span: the weights E_k(x) z_k (E_k affine) shifted by the
+// triangle's weight_shift so that each is < 2^31 at covered pixels (E_k <= area2 there),
+// which keeps sum(w c) * 510 < 2^58. Colours come out as 8-bit values with 16 fraction bits,
+// within [0, 255 << 16] because the weights are >= 0 at covered pixels.
+struct GouraudEval {
+  const ActiveTriangle* a;
+  int64_t e0[3];
+  int32_t de[3];
+  int32_t x0;
+  bool affine;
+  int sh;  // weight_shift, or for affine weights (E_k alone) bits(area2) - 31
+
+  void at(int32_t x, int32_t out[3]) const noexcept {
+    const int32_t dx = x - x0;
+    const int64_t e_0 = e0[0] + int64_t{de[0]} * dx, e_1 = e0[1] + int64_t{de[1]} * dx,
+                  e_2 = e0[2] + int64_t{de[2]} * dx;
+    const int64_t w0 = (affine ? e_0 : e_0 * a->z[0]) >> sh, w1 = (affine ? e_1 : e_1 * a->z[1]) >> sh,
+                  w2 = (affine ? e_2 : e_2 * a->z[2]) >> sh;
+    const int64_t sum = w0 + w1 + w2;
+    const uint16_t(&col)[3][3] = a->v.color;
+    if (sum <= 0) {  // cannot happen at a covered pixel; keeps the division defined
+      for (int c = 0; c < 3; ++c) out[c] = int32_t{col[0][c]} * 510;
+      return;
     }
-    int64_t s = 0;
-    for (int k = 0; k < 3; ++k) s += w[k] * a.v.color[k][c];
-    // UQ1.15 * 255 * 2 = 8-bit value with 16 fraction bits.
-    out[c] = saturate<int32_t>(div_round64(s * 510, sum));
+    const int64_t half = sum >> 1;
+    out[0] = static_cast<int32_t>(((w0 * col[0][0] + w1 * col[1][0] + w2 * col[2][0]) * 510 + half) / sum);
+    out[1] = static_cast<int32_t>(((w0 * col[0][1] + w1 * col[1][1] + w2 * col[2][1]) * 510 + half) / sum);
+    out[2] = static_cast<int32_t>(((w0 * col[0][2] + w1 * col[1][2] + w2 * col[2][2]) * 510 + half) / sum);
   }
-}
+};
 
-inline uint8_t clamp8_q16(int32_t v) noexcept {
-  const int32_t r = (v + 32768) >> 16;
-  return static_cast<uint8_t>(r < 0 ? 0 : (r > 255 ? 255 : r));
-}
-
+// Exact (perspective-correct) at the ends of segments of at most kGouraudSegment pixels
+// and at the span's last pixel, linear between; the steps are truncated toward zero, so
+// every value stays between two exact ones and no clamping is needed.
 template <class W>
 void shade_gouraud(const SpanContext& c, const ActiveTriangle& a, int32_t x0, int32_t x1,
                    const W& out) noexcept {
+  GouraudEval g{&a, {0, 0, 0}, {0, 0, 0}, x0, c.affine, a.weight_shift};
+  edge_values(a, x0, g.e0);
+  edge_steps(a, g.de);
+  if (c.affine) {
+    const int bits = bit_length64(static_cast<uint64_t>(g.e0[0] + g.e0[1] + g.e0[2]));
+    g.sh = bits > 31 ? bits - 31 : 0;
+  }
   int32_t cs[3], ce[3];
-  gouraud_at(a, c.affine, x0, cs);
+  g.at(x0, cs);
   for (int32_t s = x0; s < x1;) {
-    const int32_t e = x1 - s > kGouraudSegment ? s + kGouraudSegment : x1;
-    const int32_t len = e - s;
+    const bool last = x1 - s <= kGouraudSegment;
+    const int32_t e = last ? x1 - 1 : s + kGouraudSegment;  // the next exact value's pixel
+    const int32_t n = e - s;                                // steps to it
     int32_t step[3] = {0, 0, 0};
-    if (len > 1 || e < x1) {
-      gouraud_at(a, c.affine, e, ce);
-      for (int k = 0; k < 3; ++k) step[k] = (ce[k] - cs[k]) / len;
+    if (n > 0) {
+      g.at(e, ce);
+      for (int k = 0; k < 3; ++k) step[k] = (ce[k] - cs[k]) / n;
+    } else {
+      for (int k = 0; k < 3; ++k) ce[k] = cs[k];
     }
-    int32_t acc[3] = {cs[0], cs[1], cs[2]};
-    for (int32_t x = s; x < e; ++x) {
-      out.put(x, clamp8_q16(acc[0]), clamp8_q16(acc[1]), clamp8_q16(acc[2]));
-      for (int k = 0; k < 3; ++k) acc[k] += step[k];
-    }
+    const int32_t stop = last ? x1 : e;
+    // + 0.5 folded in: the writers take the rounded 8 bits as acc >> 16.
+    auto u = [](int32_t v) { return static_cast<uint32_t>(v); };
+    run_of(out, s, stop - s, u(cs[0] + 32768), u(cs[1] + 32768), u(cs[2] + 32768), u(step[0]),
+           u(step[1]), u(step[2]));
     for (int k = 0; k < 3; ++k) cs[k] = ce[k];
-    s = e;
+    s = stop;
   }
 }
 
@@ -131,35 +202,32 @@ struct NormalRun {
 };
 
 NormalRun normal_run(const ActiveTriangle& a, bool affine, int32_t x0, int32_t n) noexcept {
+  int64_t e[3];
+  int32_t de[3];
+  edge_values(a, x0, e);
+  edge_steps(a, de);
+  // Weights as in GouraudEval: < 2^31 at covered pixels, so |u| < 3 * 2^46 there, and the
+  // step is at most twice that over the run's n - 1 pixels (both ends are covered).
+  int sh = a.weight_shift;
+  if (affine) {
+    const int bits = bit_length64(static_cast<uint64_t>(e[0] + e[1] + e[2]));
+    sh = bits > 31 ? bits - 31 : 0;
+  }
   int64_t w[3], dw[3];
-  weights(a, affine, x0, w, dw);
-  // Bring the weights (and their ends) below 2^40 so that sum(w n) fits int64.
-  int64_t big = 0;
   for (int k = 0; k < 3; ++k) {
-    const int64_t e = w[k] + dw[k] * (n - 1);
-    if (abs64(w[k]) > big) big = abs64(w[k]);
-    if (abs64(e) > big) big = abs64(e);
+    w[k] = (affine ? e[k] : e[k] * a.z[k]) >> sh;
+    dw[k] = n <= 1 ? 0 : (affine ? int64_t{de[k]} : int64_t{de[k]} * a.z[k]) >> sh;
   }
-  const int s1 = bit_length64(static_cast<uint64_t>(big)) > 40 ? bit_length64(static_cast<uint64_t>(big)) - 40 : 0;
   NormalRun r{};
-  if (n <= 1)
-    for (int k = 0; k < 3; ++k) dw[k] = 0;  // a one-pixel run has no slope (and no bound on it)
-  for (int c = 0; c < 3; ++c) {
-    int64_t u = 0, d = 0;
-    for (int k = 0; k < 3; ++k) {
-      u += (w[k] >> s1) * a.v.normal[k][c];
-      d += (dw[k] >> s1) * a.v.normal[k][c];
-    }
-    r.u0[c] = u;
-    r.du[c] = d;
-  }
-  // Then the vector below 2^30 per component at both ends.
   int64_t m = 0;
   for (int c = 0; c < 3; ++c) {
-    const int64_t e = r.u0[c] + r.du[c] * (n - 1);
+    r.u0[c] = w[0] * a.v.normal[0][c] + w[1] * a.v.normal[1][c] + w[2] * a.v.normal[2][c];
+    r.du[c] = dw[0] * a.v.normal[0][c] + dw[1] * a.v.normal[1][c] + dw[2] * a.v.normal[2][c];
+    const int64_t end = r.u0[c] + r.du[c] * (n - 1);
     if (abs64(r.u0[c]) > m) m = abs64(r.u0[c]);
-    if (abs64(e) > m) m = abs64(e);
+    if (abs64(end) > m) m = abs64(end);
   }
+  // Then the vector below 2^30 per component at both ends.
   const int s2 = bit_length64(static_cast<uint64_t>(m)) > 30 ? bit_length64(static_cast<uint64_t>(m)) - 30 : 0;
   for (int c = 0; c < 3; ++c) {
     r.u0[c] = shift_right_round64(r.u0[c], s2);
@@ -217,6 +285,42 @@ inline int64_t dot_q30(const int64_t u[3], const Vec3<Q2_30>& l) noexcept {
   return wrap_dot(u, v);
 }
 
+// One light, the common case: the same arithmetic as the loop below with every difference in
+// a register (the general loop keeps them in arrays).
+template <bool kBlinn, class W>
+void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t x0, int32_t x1,
+                           const W& out) noexcept {
+  const FastLight& lt = fs.light[0];
+  const SpecTable& spec = *fs.spec;
+  int64_t dl = dot_q30(run.u0, lt.l);
+  const int64_t ddl = dot_q30(run.du, lt.l);
+  int64_t dx = dot_q30(run.u0, kBlinn ? lt.h : fs.v);  // N.H (Blinn) or N.V (Phong)
+  const int64_t ddx = dot_q30(run.du, kBlinn ? lt.h : fs.v);
+  int64_t uu = wrap_dot(run.u0, run.u0);
+  const int64_t udu = wrap_dot(run.u0, run.du);
+  const int64_t dudu = wrap_dot(run.du, run.du);
+  int64_t d1 = wrap_add(wrap_add(udu, udu), dudu);
+  const int64_t d2 = wrap_add(dudu, dudu);
+  const uint32_t b0 = fs.base[0], b1 = fs.base[1], b2 = fs.base[2];
+  for (int32_t x = x0;;) {
+    const ScaleFactor r = rsqrt60(static_cast<uint64_t>(uu < 0 ? 0 : uu));
+    FastAccum acc{{b0, b1, b2}};
+    const int32_t cl = cos_of(static_cast<int32_t>(dl >> 31), r);
+    if (cl > 0) {
+      const int32_t cx = cos_of(static_cast<int32_t>(dx >> 31), r);
+      const int32_t u = kBlinn ? (1 << 30) - cx : phong_u_q30(cl, cx, lt.lv_q30);
+      fast_add(acc, lt, cl, spec.lookup(u));
+    }
+    out.put(x, finish8(acc.c[0]), finish8(acc.c[1]), finish8(acc.c[2]));
+    if (++x == x1) break;
+    // Step to x (never past the run's last pixel: the bounds hold only inside).
+    dl = wrap_add(dl, ddl);
+    dx = wrap_add(dx, ddx);
+    uu = wrap_add(uu, d1);
+    d1 = wrap_add(d1, d2);
+  }
+}
+
 template <class W>
 void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t x0, int32_t x1,
                       const W& out) noexcept {
@@ -225,6 +329,14 @@ void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t x0,
   const NormalRun run = normal_run(a, c.affine, x0, n);
   const bool blinn = fs.model == SpecularModel::blinn;
   const int nl = fs.count;
+  if (nl == 1) {
+    if (blinn) {
+      shade_phong_one_light<true>(fs, run, x0, x1, out);
+    } else {
+      shade_phong_one_light<false>(fs, run, x0, x1, out);
+    }
+    return;
+  }
   // Forward differences, exact in int64: dots are linear, |u|^2 quadratic.
   int64_t dl[kMaxLights], ddl[kMaxLights], dh[kMaxLights], ddh[kMaxLights];
   for (int i = 0; i < nl; ++i) {
@@ -262,8 +374,7 @@ void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t x0,
         fast_add(acc, fs.light[i], cl, fs.spec->lookup(u));
       }
     }
-    const Rgb15 s = fast_finish(acc);
-    out.put(x, to_8bit(s.r), to_8bit(s.g), to_8bit(s.b));
+    out.put(x, finish8(acc.c[0]), finish8(acc.c[1]), finish8(acc.c[2]));
   }
 }
 
@@ -303,35 +414,36 @@ ScaleFactor rsqrt_q60(uint64_t x) noexcept { return rsqrt60(x); }
 
 bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x0,
                  int32_t* x1) noexcept {
-  int64_t lo = xmin, hi = xmax;
-  for (int k = 0; k < 3; ++k) {
-    const int64_t r = a.r[k];
-    const int64_t need = ((a.top_left >> k) & 1u) != 0 ? 0 : 1;
-    const int32_t s = a.a16[k];
-    if (s > 0) {
-      const int64_t first = ceil_div(need - r, s);
-      if (first > lo) lo = first;
-    } else if (s < 0) {
-      const int64_t last = floor_div(r - need, -int64_t{s});
-      if (last + 1 < hi) hi = last + 1;
-    } else if (r < need) {
-      return false;
-    }
-    if (lo >= hi) return false;
-  }
-  *x0 = static_cast<int32_t>(lo);
-  *x1 = static_cast<int32_t>(hi);
+  int32_t lo = 0, hi = 0;
+  row_bounds(a, &lo, &hi);
+  if (lo < xmin) lo = xmin;
+  if (hi > xmax) hi = xmax;
+  if (lo >= hi) return false;
+  *x0 = lo;
+  *x1 = hi;
   return true;
 }
 
 int32_t depth_at(const ActiveTriangle& a, int32_t x) noexcept {
+  int64_t e[3];
+  edge_values(a, x, e);
   int64_t num = 0, den = 0;
   for (int k = 0; k < 3; ++k) {
-    const int64_t e = edge_at(a, k, x);
-    num += e * a.z[k];
-    den += e;
+    num += e[k] * a.z[k];
+    den += e[k];
   }
   return den > 0 ? saturate<int32_t>(num / den) : 0;
+}
+
+int32_t depth_step(const ActiveTriangle& a) noexcept {
+  int64_t e[3];
+  int32_t de[3];
+  edge_values(a, 0, e);
+  edge_steps(a, de);
+  const int64_t area = e[0] + e[1] + e[2];  // sum of the edge functions: area2 everywhere
+  int64_t dz = 0;
+  for (int k = 0; k < 3; ++k) dz += int64_t{de[k]} * a.z[k];
+  return area > 0 ? saturate<int32_t>(div_round64(dz, area)) : 0;
 }
 
 void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, int32_t x1,
@@ -358,13 +470,12 @@ uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, in
                     int32_t x1, uint8_t* line) noexcept {
   if (x1 <= x0) return 0;
   const bool fast16 = bits_per_pixel(c.format) == 16 && !c.dither;
-  const bool be = c.format == PixelFormat::rgb565_be || c.format == PixelFormat::bgr565_be;
-  const bool bgr = c.format == PixelFormat::bgr565_be || c.format == PixelFormat::bgr565_le;
+  const Lut565* lut = fast16 ? &kLut565[static_cast<int>(c.format)] : nullptr;
   switch (static_cast<Shading>(a.shading)) {
     case Shading::flat: fill_run(c.format, c.dither, a.v.flat, y, x0, x1, line); break;
     case Shading::gouraud:
       if (fast16) {
-        shade_gouraud(c, a, x0, x1, Writer565{line, be, bgr});
+        shade_gouraud(c, a, x0, x1, Writer565{line, lut});
       } else if (c.format == PixelFormat::rgb888) {
         shade_gouraud(c, a, x0, x1, Writer888{line});
       } else {
@@ -374,7 +485,7 @@ uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, in
     case Shading::phong:
       if (c.fast != nullptr) {
         if (fast16) {
-          shade_phong_fast(c, a, x0, x1, Writer565{line, be, bgr});
+          shade_phong_fast(c, a, x0, x1, Writer565{line, lut});
         } else if (c.format == PixelFormat::rgb888) {
           shade_phong_fast(c, a, x0, x1, Writer888{line});
         } else {

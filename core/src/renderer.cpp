@@ -24,7 +24,7 @@ struct ObjectFrame {
 };
 
 struct Layout {
-  size_t objects, cache, links, heads, depth, winner, band, active, total;
+  size_t objects, cache, links, heads, depth, winner, band, active, xorder, total;
 };
 
 size_t align8(size_t v) noexcept { return (v + 7u) & ~size_t{7}; }
@@ -45,6 +45,7 @@ Layout layout_for(const RendererLimits& l) noexcept {
   o.winner = take(sizeof(uint8_t) * l.max_width);
   o.band = take(size_t{l.max_band_lines} * l.max_width * l.max_bytes_per_pixel);
   o.active = take(sizeof(ActiveTriangle) * l.max_active);
+  o.xorder = take(sizeof(uint8_t) * l.max_active);
   o.total = at;
   return o;
 }
@@ -64,10 +65,14 @@ struct Frame {
   uint8_t* winner;
   uint8_t* band;
   size_t stride;
-  ActiveTriangle* act;
+  ActiveTriangle* act;   // slots; a free slot has shading == kFreeSlot
+  uint8_t* xorder;       // the n_act used slots, sorted by span start before each row
   int n_act;
   int max_act;
+  int free_hint;         // where the search for a free slot starts
 };
+
+constexpr uint8_t kFreeSlot = 0xFF;
 
 bool indices_ok(const Mesh& m, const MeshTriangle& t) noexcept {
   return t.v[0] < m.vertex_count && t.v[1] < m.vertex_count && t.v[2] < m.vertex_count;
@@ -80,6 +85,14 @@ bool centres_inside(int32_t lo, int32_t hi, int32_t n) noexcept {
   return first <= last && last >= 0 && first < n;
 }
 
+// An eye coordinate at the int32 limit: beyond the safe range (|eye| < 2^15, geometry.hpp).
+bool saturated(const Vec3<Q16_16>& e) noexcept {
+  const int32_t raws[3] = {e.x.raw, e.y.raw, e.z.raw};
+  for (const int32_t raw : raws)
+    if (raw == INT32_MAX || raw == INT32_MIN) return true;
+  return false;
+}
+
 // Transforms and projects the three vertices of a source triangle, then makes its pieces.
 PieceResult source_pieces(const Viewport& vp, const ObjectXform& xf, const Mesh& mesh,
                           const MeshTriangle& t, bool cull, Vec3<Q16_16> eye[3],
@@ -90,12 +103,9 @@ PieceResult source_pieces(const Viewport& vp, const ObjectXform& xf, const Mesh&
     eye[k] = eye_position(xf, mesh.positions[t.v[k]]);
     // A saturated eye coordinate is beyond the safe range (|eye| < 2^15, geometry.hpp):
     // the clamped vertex would draw a different triangle, so the triangle is refused.
-    const int32_t raws[3] = {eye[k].x.raw, eye[k].y.raw, eye[k].z.raw};
-    for (const int32_t raw : raws) {
-      if (raw == INT32_MAX || raw == INT32_MIN) {
-        *count = 0;
-        return PieceResult::outside;
-      }
+    if (saturated(eye[k])) {
+      *count = 0;
+      return PieceResult::outside;
     }
     ok[k] = project(vp, eye[k], &sv[k]);
   }
@@ -124,6 +134,26 @@ bool pieces_on_screen(const Viewport& vp, const TrianglePiece* p, int n, int32_t
 
 // ---- pass 1: vertices and buckets -------------------------------------------------------
 
+// A triangle with a vertex outside near/far/guard band: clipped to find its first row (or
+// that it is culled). Not inlined, so its clip buffers stay off the common path's stack.
+__attribute__((noinline)) bool bucket_clipped(Frame& f, const SceneObject& so, const ObjectFrame& of,
+                                              const MeshTriangle& tri, int32_t* first_row) {
+  RenderStats& st = *f.st;
+  Vec3<Q16_16> eye[3];
+  TrianglePiece pieces[kMaxPieces];
+  int n = 0;
+  bool flipped = false, clipped = false;
+  const PieceResult r =
+      source_pieces(f.vp, of.xf, *so.mesh, tri, so.cull_backfaces, eye, pieces, &n, &flipped, &clipped);
+  if (r == PieceResult::degenerate) ++st.degenerate;
+  if (r != PieceResult::ok || !pieces_on_screen(f.vp, pieces, n, first_row)) {
+    ++st.triangles_culled;
+    return false;
+  }
+  ++st.triangles_clipped;
+  return true;
+}
+
 void bucket_object(Frame& f, uint16_t o) {
   const SceneObject& so = f.scene->objects[o];
   const Mesh& mesh = *so.mesh;
@@ -133,7 +163,9 @@ void bucket_object(Frame& f, uint16_t o) {
   int16_t* cache_y = compact ? f.cache_y + of.vbase : nullptr;
   for (uint32_t v = 0; v < mesh.vertex_count; ++v) {
     ScreenVertex sv;
-    const bool ok = project(f.vp, eye_position(of.xf, mesh.positions[v]), &sv);
+    const Vec3<Q16_16> e = eye_position(of.xf, mesh.positions[v]);
+    // A saturated eye coordinate sends the triangle to source_pieces, which refuses it.
+    const bool ok = !saturated(e) && project(f.vp, e, &sv);
     if (compact) {
       cache_y[v] = ok ? static_cast<int16_t>(sv.y_q4) : kNeedsClip;
     } else {
@@ -186,18 +218,7 @@ void bucket_object(Frame& f, uint16_t o) {
         continue;
       }
     } else {
-      Vec3<Q16_16> eye[3];
-      TrianglePiece pieces[kMaxPieces];
-      int n = 0;
-      bool flipped = false, clipped = false;
-      const PieceResult r =
-          source_pieces(f.vp, of.xf, mesh, tri, so.cull_backfaces, eye, pieces, &n, &flipped, &clipped);
-      if (r == PieceResult::degenerate) ++st.degenerate;
-      if (r != PieceResult::ok || !pieces_on_screen(f.vp, pieces, n, &first_row)) {
-        ++st.triangles_culled;
-        continue;
-      }
-      ++st.triangles_clipped;
+      if (!bucket_clipped(f, so, of, tri, &first_row)) continue;
     }
     const uint32_t g = of.tbase + t;
     f.link[g] = f.head[first_row];
@@ -229,33 +250,40 @@ int16_t to_q15(Q2_30 v) noexcept {
   return static_cast<int16_t>(r > 32767 ? 32767 : (r < -32767 ? -32767 : r));
 }
 
-// Inserts a piece into the active list, keeping it sorted by `order`. False when full.
+// Puts a piece into a free slot and appends it to the x order (the row sort places it).
 bool insert_active(Frame& f, const ActiveTriangle& a) noexcept {
   if (f.n_act >= f.max_act) return false;
-  int i = f.n_act;
-  while (i > 0 && f.act[i - 1].order > a.order) {
-    f.act[i] = f.act[i - 1];
-    --i;
-  }
-  f.act[i] = a;
-  ++f.n_act;
+  int slot = f.free_hint;
+  while (f.act[slot].shading != kFreeSlot) slot = slot + 1 == f.max_act ? 0 : slot + 1;
+  f.act[slot] = a;
+  f.xorder[f.n_act++] = static_cast<uint8_t>(slot);
+  f.free_hint = slot + 1 == f.max_act ? 0 : slot + 1;
   return true;
 }
 
-void activate(Frame& f, uint32_t g, int32_t y) {
-  // Find the object (objects are few; their triangle bases are increasing).
-  uint16_t o = 0;
-  while (o + 1 < f.scene->object_count && f.obj[o + 1].tbase <= g) ++o;
-  const SceneObject& so = f.scene->objects[o];
-  const Mesh& mesh = *so.mesh;
-  const ObjectFrame& of = f.obj[o];
-  const MeshTriangle& tri = mesh.triangles[g - of.tbase];
+// The activation of one source triangle, split in three so that the deep frames (the clip
+// pieces, the shading inputs) never sit on the stack together with the span loop's
+// (render_row), which keeps the micro:bit's stack peak down: activate (the unclipped fast
+// path), activate_clipped (the clipper) and activate_pieces (shading inputs, entries).
+struct SourceTriangle {
+  uint16_t object;
+  uint32_t index;  // global triangle index
+  const MeshTriangle* tri;
+};
+
+__attribute__((noinline)) void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y,
+                                               const TrianglePiece* pieces, int n, bool clipped,
+                                               const Vec3<Q16_16>* clip_eye);
+
+__attribute__((noinline)) void activate_clipped(Frame& f, const SourceTriangle& src, int32_t y) {
+  const SceneObject& so = f.scene->objects[src.object];
+  const ObjectFrame& of = f.obj[src.object];
   Vec3<Q16_16> eye[3];
   TrianglePiece pieces[kMaxPieces];
   int n = 0;
   bool flipped = false, clipped = false;
   const PieceResult pr =
-      source_pieces(f.vp, of.xf, mesh, tri, so.cull_backfaces, eye, pieces, &n, &flipped, &clipped);
+      source_pieces(f.vp, of.xf, *so.mesh, *src.tri, so.cull_backfaces, eye, pieces, &n, &flipped, &clipped);
   int32_t first_row = 0;
   if (n == 0 || (f.cache_y != nullptr && !pieces_on_screen(f.vp, pieces, n, &first_row))) {
     // Only in compact mode (pass 1 already culled these otherwise, with the same integers).
@@ -263,23 +291,77 @@ void activate(Frame& f, uint32_t g, int32_t y) {
     ++f.st->triangles_culled;
     return;
   }
+  activate_pieces(f, src, y, pieces, n, clipped, eye);
+}
+
+__attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
+  // Find the object (objects are few; their triangle bases are increasing).
+  uint16_t o = 0;
+  while (o + 1 < f.scene->object_count && f.obj[o + 1].tbase <= g) ++o;
+  const Mesh& mesh = *f.scene->objects[o].mesh;
+  const ObjectFrame& of = f.obj[o];
+  const SourceTriangle src{o, g, &mesh.triangles[g - of.tbase]};
+  const MeshTriangle& tri = *src.tri;
+  if (f.cache == nullptr || f.cache[of.vbase + tri.v[0]].x_q4 == kNeedsClip ||
+      f.cache[of.vbase + tri.v[1]].x_q4 == kNeedsClip || f.cache[of.vbase + tri.v[2]].x_q4 == kNeedsClip) {
+    activate_clipped(f, src, y);
+    return;
+  }
+  // Not clipped: pass 1 culled with these cached integers, so this is make_pieces' result
+  // without transforming x and y again; only the depths are computed.
+  ScreenVertex sv[3];
+  for (int k = 0; k < 3; ++k) {
+    const CachedVertex& c = f.cache[of.vbase + tri.v[k]];
+    const Q16_16 w = Q16_16::from_raw(-eye_depth(of.xf, mesh.positions[tri.v[k]]).raw);
+    sv[k] = {c.x_q4, c.y_q4, depth_q28(f.vp, w)};
+  }
+  TrianglePiece p;
+  const bool front = signed_area2(sv[0], sv[1], sv[2]) < 0;
+  const int order[3] = {0, front ? 2 : 1, front ? 1 : 2};  // orient: area2 > 0
+  for (int k = 0; k < 3; ++k) {
+    p.s.v[k] = sv[order[k]];
+    p.w_q16[k] = 0;  // not used by the renderer
+    for (int j = 0; j < 3; ++j) p.bary_q30[k][j] = j == order[k] ? (1 << 30) : 0;
+  }
+  activate_pieces(f, src, y, &p, 1, false, nullptr);
+}
+
+void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const TrianglePiece* pieces,
+                     int n, bool clipped, const Vec3<Q16_16>* clip_eye) {
+  const uint16_t o = src.object;
+  const uint32_t g = src.index;
+  const SceneObject& so = f.scene->objects[o];
+  const Mesh& mesh = *so.mesh;
+  const ObjectFrame& of = f.obj[o];
+  const MeshTriangle& tri = *src.tri;
   if (f.n_act + n > f.max_act) {
     ++f.st->capacity_dropped;
     return;
   }
+  Vec3<Q16_16> eye[3];
+  bool have_eye = clip_eye != nullptr;
+  if (have_eye)
+    for (int k = 0; k < 3; ++k) eye[k] = clip_eye[k];
+  auto eyes = [&]() -> const Vec3<Q16_16>* {
+    if (!have_eye) {
+      for (int k = 0; k < 3; ++k) eye[k] = eye_position(of.xf, mesh.positions[tri.v[k]]);
+      have_eye = true;
+    }
+    return eye;
+  };
   ++f.st->triangles_drawn;
 
   // Per-source-vertex shading inputs.
   const Material& mat = *so.material;
   const LightingEnv& env = f.scene->lighting;
   ActiveTriangle base{};
-  base.object = o;
+  base.object = static_cast<uint8_t>(o);
   base.shading = static_cast<uint8_t>(so.shading);
   Vec3<Q2_30> fn{};
   bool have_fn = false;
   auto face = [&]() {
     if (!have_fn) {
-      fn = face_normal(eye);
+      fn = face_normal(eyes());
       have_fn = true;
     }
     return fn;
@@ -300,6 +382,7 @@ void activate(Frame& f, uint32_t g, int32_t y) {
   }
   uint16_t src_color[3][3] = {};
   if (so.shading == Shading::flat) {
+    eyes();
     const Vec3<Q16_16> c{Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].x.raw} + eye[1].x.raw + eye[2].x.raw) / 3)),
                          Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].y.raw} + eye[1].y.raw + eye[2].y.raw) / 3)),
                          Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].z.raw} + eye[1].z.raw + eye[2].z.raw) / 3))};
@@ -307,7 +390,7 @@ void activate(Frame& f, uint32_t g, int32_t y) {
     base.v.flat = {to_8bit(s.r), to_8bit(s.g), to_8bit(s.b)};
   } else if (so.shading == Shading::gouraud) {
     for (int k = 0; k < 3; ++k) {
-      const Rgb15 s = of.fast_ok ? shade_fast(of.fast, vn[k]) : shade(mat, env, vn[k], eye[k]);
+      const Rgb15 s = of.fast_ok ? shade_fast(of.fast, vn[k]) : shade(mat, env, vn[k], eyes()[k]);
       src_color[k][0] = s.r;
       src_color[k][1] = s.g;
       src_color[k][2] = s.b;
@@ -315,13 +398,15 @@ void activate(Frame& f, uint32_t g, int32_t y) {
   }
 
   bool dropped = false;
-  for (int i = 0; i < n; ++i) {
-    const TrianglePiece& p = pieces[i];
+  for (int pi = 0; pi < n; ++pi) {
+    const TrianglePiece& p = pieces[pi];
     ActiveTriangle a = base;
-    setup_active(a, p.s, y);
-    a.order = g * 8u + static_cast<uint32_t>(i);
+    int vertex_of_walk[3];
+    setup_active(a, p.s, y, vertex_of_walk);
+    a.order = g * 8u + static_cast<uint32_t>(pi);
     const bool identity = !clipped;
-    for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      const int k = vertex_of_walk[i];  // entries keep per-vertex data in walk order
       // Source weights of piece vertex k (identity unless clipped; a flipped unclipped
       // triangle has rows 1 and 2 swapped).
       const int32_t* b = p.bary_q30[k];
@@ -330,15 +415,15 @@ void activate(Frame& f, uint32_t g, int32_t y) {
           int64_t s = 0;
           for (int j = 0; j < 3; ++j) s += int64_t{b[j]} * src_color[j][c];
           const int64_t v = shift_right_round64(s, 30);
-          a.v.color[k][c] = static_cast<uint16_t>(v < 0 ? 0 : (v > 32768 ? 32768 : v));
+          a.v.color[i][c] = static_cast<uint16_t>(v < 0 ? 0 : (v > 32768 ? 32768 : v));
         }
       } else if (so.shading == Shading::phong) {
         if (identity) {
           int j = 0;
           while (j < 2 && b[j] == 0) ++j;
-          a.v.normal[k][0] = to_q15(vn[j].x);
-          a.v.normal[k][1] = to_q15(vn[j].y);
-          a.v.normal[k][2] = to_q15(vn[j].z);
+          a.v.normal[i][0] = to_q15(vn[j].x);
+          a.v.normal[i][1] = to_q15(vn[j].y);
+          a.v.normal[i][2] = to_q15(vn[j].z);
         } else {
           int64_t s[3] = {0, 0, 0};
           for (int j = 0; j < 3; ++j) {
@@ -347,79 +432,172 @@ void activate(Frame& f, uint32_t g, int32_t y) {
             s[2] += int64_t{b[j]} * vn[j].z.raw;
           }
           for (int c = 0; c < 3; ++c)
-            a.v.normal[k][c] = to_q15(Q2_30::from_raw(shift_round_sat32(s[c], 30)));
+            a.v.normal[i][c] = to_q15(Q2_30::from_raw(shift_round_sat32(s[c], 30)));
         }
       }
     }
     if (!insert_active(f, a)) dropped = true;
   }
   if (dropped) ++f.st->capacity_dropped;  // cannot happen: room was checked above
-  (void)flipped;
 }
 
 // ---- per row -------------------------------------------------------------------------------
 
-void resolve_row(Frame& f) noexcept {
-  const int32_t w = f.vp.width;
-  __builtin_memset(f.depth, 0, sizeof(int32_t) * static_cast<size_t>(w));
-  __builtin_memset(f.winner, kNoWinner, static_cast<size_t>(w));
-  for (int i = 0; i < f.n_act; ++i) {
-    const ActiveTriangle& a = f.act[i];
-    int32_t x0 = 0, x1 = 0;
-    if (!active_span(a, 0, w, &x0, &x1)) continue;
-    int32_t z = depth_at(a, x0);
-    const int32_t dz = a.dzdx;
-    int32_t* d = f.depth;
-    uint8_t* win = f.winner;
-    const uint8_t id = static_cast<uint8_t>(i);
-    for (int32_t x = x0; x < x1; ++x) {
-      if (z > d[x]) {
-        d[x] = z;
-        win[x] = id;
+// Span start of a slot on the current row (unclipped): the sort key of the x order.
+inline int32_t span_key(const ActiveTriangle& a) noexcept {
+  int32_t l = a.walk[0].x;
+  if (n_left(a) == 2 && a.walk[1].x > l) l = a.walk[1].x;
+  return l;
+}
+
+// Insertion sort of the x order by span start: the order changes little from row to row.
+// The depth line is free until visibility is resolved, so when it is long enough it holds
+// the keys (span start clamped to [-1, width], times 256, plus the slot).
+void sort_row(Frame& f) noexcept {
+  if (f.n_act <= f.vp.width) {
+    int32_t* key = f.depth;
+    const int32_t w = f.vp.width;
+    for (int i = 0; i < f.n_act; ++i) {
+      int32_t k = span_key(f.act[f.xorder[i]]);
+      k = k < -1 ? -1 : (k > w ? w : k);
+      const int32_t v = (k + 1) * 256 + f.xorder[i];
+      int j = i;
+      while (j > 0 && key[j - 1] > v) {
+        key[j] = key[j - 1];
+        --j;
       }
-      // Modular step: the value after the span's last pixel may leave int32 for a
-      // triangle with an extreme depth slope, but it is never used; the depths at
-      // the span's pixels are in range, so wrapping here is exact where it matters.
-      z = static_cast<int32_t>(static_cast<uint32_t>(z) + static_cast<uint32_t>(dz));
+      key[j] = v;
     }
+    for (int i = 0; i < f.n_act; ++i) f.xorder[i] = static_cast<uint8_t>(key[i] & 0xFF);
+    return;
+  }
+  for (int i = 1; i < f.n_act; ++i) {
+    const uint8_t s = f.xorder[i];
+    const int32_t k = span_key(f.act[s]);
+    int j = i;
+    while (j > 0 && span_key(f.act[f.xorder[j - 1]]) > k) {
+      f.xorder[j] = f.xorder[j - 1];
+      --j;
+    }
+    f.xorder[j] = s;
   }
 }
 
-void shade_row(Frame& f, int32_t y, uint8_t* line) noexcept {
-  const int32_t w = f.vp.width;
-  const PixelFormat fmt = f.tgt.format;
-  const bool dither = f.tgt.dither;
-  int32_t x = 0;
+struct RowShader {
+  Frame& f;
+  int32_t y;
+  uint8_t* line;
   uint32_t covered = 0, shaded = 0;
-  while (x < w) {
-    const uint8_t id = f.winner[x];
-    int32_t e = x + 1;
-    while (e < w && f.winner[e] == id) ++e;
-    if (id == kNoWinner) {
-      fill_run(fmt, dither, f.scene->background, y, x, e, line);
-    } else {
-      const ActiveTriangle& a = f.act[id];
+  int ctx_object = -1;  // the object `ctx` was built for
+  SpanContext ctx{};
+
+  void background(int32_t x0, int32_t x1) noexcept {
+    if (x1 > x0) fill_run(f.tgt.format, f.tgt.dither, f.scene->background, y, x0, x1, line);
+  }
+  void span(uint8_t slot, int32_t x0, int32_t x1) noexcept {
+    const ActiveTriangle& a = f.act[slot];
+    if (a.object != ctx_object) {
       const SceneObject& so = f.scene->objects[a.object];
       const ObjectFrame& of = f.obj[a.object];
-      SpanContext ctx{fmt, dither, f.tgt.affine, &f.vp, so.material, &f.scene->lighting,
-                      of.fast_ok ? &of.fast : nullptr};
-      shaded += shade_span(ctx, a, y, x, e, line);
-      covered += static_cast<uint32_t>(e - x);
+      ctx = SpanContext{f.tgt.format, f.tgt.dither, f.tgt.affine, &f.vp, so.material,
+                        &f.scene->lighting, of.fast_ok ? &of.fast : nullptr};
+      ctx_object = a.object;
     }
-    x = e;
+    shaded += shade_span(ctx, a, y, x0, x1, line);
+    covered += static_cast<uint32_t>(x1 - x0);
   }
-  f.st->pixels_covered += covered;
-  f.st->pixels_shaded += shaded;
+  // Overlapping spans xorder[b .. e) over [cx0, cx1): per-pixel depth, then the runs.
+  // The nearest wins; on equal depth the triangle submitted first; depth 0 never wins.
+  void cluster(int b, int e, int32_t cx0, int32_t cx1) noexcept {
+    const int32_t w = f.vp.width;
+    int32_t* d = f.depth;
+    uint8_t* win = f.winner;
+    for (int32_t x = cx0; x < cx1; ++x) {
+      d[x] = 0;
+      win[x] = kNoWinner;
+    }
+    for (int i = b; i < e; ++i) {
+      const uint8_t slot = f.xorder[i];
+      const ActiveTriangle& a = f.act[slot];
+      int32_t x0 = 0, x1 = 0;
+      if (!active_span(a, 0, w, &x0, &x1)) continue;
+      int32_t z = depth_at(a, x0);
+      const int32_t dz = depth_step(a);
+      for (int32_t x = x0; x < x1; ++x) {
+        if (z > d[x] || (z == d[x] && win[x] != kNoWinner && a.order < f.act[win[x]].order)) {
+          d[x] = z;
+          win[x] = slot;
+        }
+        // Modular step: the value after the span's last pixel may leave int32 for a
+        // triangle with an extreme depth slope, but it is never used.
+        z = static_cast<int32_t>(static_cast<uint32_t>(z) + static_cast<uint32_t>(dz));
+      }
+    }
+    for (int32_t x = cx0; x < cx1;) {
+      const uint8_t id = win[x];
+      int32_t r = x + 1;
+      while (r < cx1 && win[r] == id) ++r;
+      if (id == kNoWinner) {
+        background(x, r);
+      } else {
+        span(id, x, r);
+      }
+      x = r;
+    }
+  }
+};
+
+// Visibility and shading of one row: spans in x order; a span that overlaps no other is
+// shaded directly (no depth test needed), overlapping ones are resolved per pixel first.
+__attribute__((noinline)) void render_row(Frame& f, int32_t y, uint8_t* line) noexcept {
+  const int32_t w = f.vp.width;
+  sort_row(f);
+  RowShader rs{f, y, line};
+  int32_t cursor = 0;                   // everything left of it is written
+  int cb = -1, ce = -1;                  // the open cluster: xorder[cb .. ce)
+  int32_t cx0 = 0, cx1 = 0;
+  auto flush = [&]() {
+    if (cb < 0) return;
+    rs.background(cursor, cx0);
+    if (ce - cb == 1) {
+      rs.span(f.xorder[cb], cx0, cx1);
+    } else {
+      rs.cluster(cb, ce, cx0, cx1);
+    }
+    cursor = cx1;
+    cb = -1;
+  };
+  for (int i = 0; i < f.n_act; ++i) {
+    int32_t x0 = 0, x1 = 0;
+    if (!active_span(f.act[f.xorder[i]], 0, w, &x0, &x1)) continue;
+    if (cb >= 0 && x0 < cx1) {  // overlaps the open cluster
+      if (x1 > cx1) cx1 = x1;
+      ce = i + 1;
+      continue;
+    }
+    flush();
+    cb = i;
+    ce = i + 1;
+    cx0 = x0;
+    cx1 = x1;
+  }
+  flush();
+  rs.background(cursor, w);
+  f.st->pixels_covered += rs.covered;
+  f.st->pixels_shaded += rs.shaded;
 }
 
 void advance_row(Frame& f, int32_t next_y) noexcept {
   int m = 0;
   for (int i = 0; i < f.n_act; ++i) {
-    ActiveTriangle& a = f.act[i];
-    if (a.y_end <= next_y) continue;
+    const uint8_t slot = f.xorder[i];
+    ActiveTriangle& a = f.act[slot];
+    if (a.y_end <= next_y) {
+      a.shading = kFreeSlot;
+      continue;
+    }
     advance_active(a);
-    if (m != i) f.act[m] = a;
-    ++m;
+    f.xorder[m++] = slot;
   }
   f.n_act = m;
 }
@@ -458,6 +636,7 @@ size_t Renderer::arena_bytes(const RendererLimits& limits) noexcept {
 Renderer::Renderer(const RendererLimits& limits, void* arena, size_t arena_size) noexcept
     : limits_(limits), arena_(static_cast<uint8_t*>(arena)), arena_size_(arena_size), ok_(false) {
   if (limits_.max_active > 254) limits_.max_active = 254;
+  if (limits_.max_objects > 255) limits_.max_objects = 255;  // ActiveTriangle::object is 8 bits
   if (limits_.max_triangles > kMaxTotalTriangles) limits_.max_triangles = kMaxTotalTriangles;
   if (limits_.max_band_lines == 0) limits_.max_band_lines = 1;
   ok_ = arena_ != nullptr && arena_size_ >= arena_bytes(limits_);
@@ -498,8 +677,11 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   f.winner = base + lay.winner;
   f.band = base + lay.band;
   f.act = reinterpret_cast<ActiveTriangle*>(base + lay.active);
+  f.xorder = base + lay.xorder;
   f.max_act = limits_.max_active;
   f.n_act = 0;
+  f.free_hint = 0;
+  for (int i = 0; i < f.max_act; ++i) f.act[i].shading = kFreeSlot;
 
   uint32_t vbase = 0, tbase = 0;
   for (uint16_t o = 0; o < scene.object_count; ++o) {
@@ -525,9 +707,8 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   for (int32_t y = 0; y < f.vp.height; ++y) {
     for (uint16_t g = f.head[y]; g != kEnd; g = f.link[g]) activate(f, g, y);
     if (static_cast<uint32_t>(f.n_act) > st.active_peak) st.active_peak = static_cast<uint32_t>(f.n_act);
-    resolve_row(f);
     uint8_t* line = f.band + static_cast<size_t>(y - band_start) * f.stride;
-    shade_row(f, y, line);
+    render_row(f, y, line);
     advance_row(f, y + 1);
     if (y - band_start + 1 == band || y + 1 == f.vp.height) {
       const uint16_t count = static_cast<uint16_t>(y - band_start + 1);

@@ -7,6 +7,6 @@ namespace fw::app {
 // Largest number of triangles overlapping one row (renderer active list).
 constexpr uint16_t kOledMaxActive = 64;    // lm3s6965evb, oled-sphere
 constexpr uint16_t kLcdMaxActive = 128;    // versatilepb, lcd-scene
-constexpr uint16_t kLinesMaxActive = 44;   // micro:bit, S1: active_peak is 42 (104 bytes a slot)
+constexpr uint16_t kLinesMaxActive = 44;   // micro:bit, S1: active_peak is 42 (101 bytes a slot)
 constexpr uint16_t kBenchMaxActive = 128;  // mps2, S1
 }  // namespace fw::app

@@ -1,7 +1,7 @@
 // FbPanel on a frame buffer in memory, laid out as the kernel reports it
 // (stride wider than the visible line, as vesafb and most drivers have):
 // 16 and 32 bpp, full screen and a viewport, partial update, refused layouts.
-// The same code against a real kernel: fbdev_qemu.cpp.
+// The same code against a real kernel: boards/fbdev/qemu_fbdev_test.cpp (driver.fbdev_qemu).
 #include <cstring>
 #include <vector>
 

@@ -196,7 +196,7 @@ TEST_CASE("panel: every board's simulated glass shows exactly the direct render"
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["identical_to_render"] == true);
     CHECK(j["simulator_errors"].empty());
-    CHECK(j["bytes_pixels"].get<long>() > 0);
+    CHECK(j["wire_bytes"].get<long>() > 0);
     CHECK(fs::exists(out / (board + ".png")));
   }
   fs::remove_all(out);

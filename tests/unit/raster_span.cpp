@@ -1,5 +1,6 @@
 // Span-loop primitives: the specialised rsqrt equals rsqrt_q bit for bit, spans and depth of
 // an active triangle, and to_8bit rounding.
+#include <algorithm>
 #include <random>
 
 #include "fixel/raster_span.hpp"
@@ -53,9 +54,57 @@ TEST_CASE("active spans and depth of a triangle") {
   CHECK(x0 == 2);
   CHECK(x1 == 9);
   CHECK(depth_at(a, 5) == (1 << 27));
-  CHECK(a.dzdx == 0);
+  CHECK(depth_step(a) == 0);
   // Clipped to the caller's window.
   REQUIRE(active_span(a, 4, 6, &x0, &x1));
   CHECK(x0 == 4);
   CHECK(x1 == 6);
+}
+
+TEST_CASE("edge walks give row_span's exact spans and edge values on every row") {
+  std::mt19937 rng(77);
+  int rows_checked = 0;
+  for (int t = 0; t < 4000; ++t) {
+    // Mostly small triangles near the screen, some long slivers and far-off vertices, and
+    // vertices snapped to pixel centres or edges so that the top-left ties are exercised.
+    const int range = t % 7 == 0 ? 30000 : (t % 3 == 0 ? 4000 : 400);
+    auto coord = [&](int centre) {
+      int v = centre + static_cast<int>(rng() % (2u * static_cast<unsigned>(range) + 1)) - range;
+      if (t % 5 == 0) v = (v / 8) * 8;
+      return std::clamp(v, -32000, 32000);
+    };
+    ScreenTriangle s;
+    for (auto& v : s.v) v = {coord(1600), coord(1600), 1u << 27};
+    if (t % 11 == 0) s.v[1].y_q4 = s.v[0].y_q4;  // a horizontal edge
+    int64_t area = signed_area2(s.v[0], s.v[1], s.v[2]);
+    if (area == 0) continue;
+    if (area < 0) std::swap(s.v[1], s.v[2]);
+    const TriangleEdges e = make_edges(s);
+    int32_t y0 = 0, y1 = 0;
+    row_range(s, &y0, &y1);
+    const int32_t first = std::max(y0, -40), last = std::min(y1, first + 300);
+    ActiveTriangle a{};
+    int vw[3];
+    setup_active(a, s, first, vw);
+    for (int32_t y = first; y < last; ++y) {
+      int32_t xb = 0, xe = 0, lo = 0, hi = 0;
+      const bool want = row_span(e, y, -100000, 100000, &xb, &xe);
+      const bool got = active_span(a, -100000, 100000, &lo, &hi);
+      REQUIRE(want == got);
+      if (want) {
+        REQUIRE(lo == xb);
+        REQUIRE(hi == xe);
+        // Edge values at the span's ends equal the edge functions (walk order permutes them).
+        for (int32_t x : {lo, hi - 1}) {
+          int64_t ev[3];
+          edge_values(a, x, ev);
+          for (int i = 0; i < 3; ++i)
+            REQUIRE(ev[i] == e.e[vw[i]].at(pixel_centre_q4(x), pixel_centre_q4(y)));
+        }
+      }
+      ++rows_checked;
+      advance_active(a);
+    }
+  }
+  CHECK(rows_checked > 100000);
 }

@@ -31,15 +31,21 @@ bool make_viewport(const Camera& cam, int32_t width, int32_t height, Viewport* o
 // Per-object transforms for one frame.
 struct ObjectXform {
   Mat4<Q16_16> modelview;  // model -> eye
-  // Normal matrix: the cofactor matrix of modelview's linear part (det * inverse-transpose),
-  // rescaled so that its largest entry is about 2^29; its scale is irrelevant because
-  // normals are renormalised after it. Raw integers, no fixed format.
+  // Normal matrix. General case: the cofactor matrix of modelview's linear part (det *
+  // inverse-transpose), rescaled so that its largest entry is about 2^29, raw integers; its
+  // scale is irrelevant because normals are renormalised after it. rigid (the linear part is
+  // a rotation times a uniform scale, rows orthogonal and equal in length to 2^-12): the
+  // linear part divided by that scale, Q2.30, a rotation, so unit normals stay unit (to the
+  // mesh's Q1.15 rounding, < 2^-14) and eye_normal needs no square root.
   int32_t normal_m[3][3];
+  bool rigid;
 };
 ObjectXform make_object_xform(const Mat4<Q16_16>& view, const Mat4<Q16_16>& model) noexcept;
 
 // Model position -> eye position (Q16.16, rounded half up, saturated).
 Vec3<Q16_16> eye_position(const ObjectXform& x, MeshPosition p) noexcept;
+// The z row of eye_position alone (bit-identical to eye_position(x, p).z).
+Q16_16 eye_depth(const ObjectXform& x, MeshPosition p) noexcept;
 // Model normal -> unit eye normal (Q2.30); the zero vector stays zero.
 Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept;
 

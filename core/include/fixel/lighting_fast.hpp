@@ -58,18 +58,20 @@ inline FastAccum fast_begin(const FastShading& s) noexcept {
   return {{s.base[0], s.base[1], s.base[2]}};
 }
 
-// Adds one light: cos_nl_q30 = N.L (> 0), spec_q16 = table result (Q0.16).
+// Adds one light: cos_nl_q30 = N.L (> 0), spec_q16 = table result (Q0.16). Written out per
+// channel (the span loop's hottest code; -O2 does not unroll 3-trip loops).
+inline uint32_t add_sat(uint32_t a, uint32_t t) noexcept {
+  const uint32_t s = a + t;
+  return s < t ? 0xFFFFFFFFu : s;
+}
 inline void fast_add(FastAccum& a, const FastLight& l, int32_t cos_nl_q30,
                      uint32_t spec_q16) noexcept {
   uint32_t c15 = (static_cast<uint32_t>(cos_nl_q30) + (1u << 14)) >> 15;  // Q1.15, rounded
   if (c15 > 32768u) c15 = 32768u;
-  for (int k = 0; k < 3; ++k) {
-    // UQ4.12 * Q1.15 = Q5.27 (< 2^31) -> Q8.24; UQ4.12 * Q0.16 = Q4.28 (< 2^32) -> Q8.24.
-    const uint32_t t = ((static_cast<uint32_t>(l.kd[k]) * c15 + 4u) >> 3) +
-                       ((static_cast<uint32_t>(l.ks[k]) * spec_q16 + 8u) >> 4);
-    const uint32_t s = a.c[k] + t;
-    a.c[k] = s < t ? 0xFFFFFFFFu : s;  // saturate
-  }
+  // UQ4.12 * Q1.15 = Q5.27 (< 2^31) -> Q8.24; UQ4.12 * Q0.16 = Q4.28 (< 2^32) -> Q8.24.
+  a.c[0] = add_sat(a.c[0], ((uint32_t{l.kd[0]} * c15 + 4u) >> 3) + ((uint32_t{l.ks[0]} * spec_q16 + 8u) >> 4));
+  a.c[1] = add_sat(a.c[1], ((uint32_t{l.kd[1]} * c15 + 4u) >> 3) + ((uint32_t{l.ks[1]} * spec_q16 + 8u) >> 4));
+  a.c[2] = add_sat(a.c[2], ((uint32_t{l.kd[2]} * c15 + 4u) >> 3) + ((uint32_t{l.ks[2]} * spec_q16 + 8u) >> 4));
 }
 
 inline Rgb15 fast_finish(const FastAccum& a) noexcept {
@@ -78,6 +80,12 @@ inline Rgb15 fast_finish(const FastAccum& a) noexcept {
     return static_cast<uint16_t>(v > 32768u ? 32768u : v);
   };
   return {q(a.c[0]), q(a.c[1]), q(a.c[2])};
+}
+
+// fast_finish then to_8bit in one rounding: a channel Q8.24 -> 0..255 (half up, clamped).
+inline uint32_t finish8(uint32_t c) noexcept {
+  const uint32_t v = c > (1u << 24) ? (1u << 24) : c;
+  return ((v >> 8) * 255u + 32768u) >> 16;  // Q.16 * 255 < 2^24
 }
 
 // The whole fast path for a unit normal (Gouraud vertices, tests).

@@ -30,18 +30,37 @@ PieceResult make_pieces(const Viewport& vp, const Vec3<Q16_16> eye[3], const Scr
                         bool* flipped, bool* clipped) noexcept;
 constexpr int kMaxPieces = kMaxClipVertices - 2;
 
-// An active-list entry: 96 bytes. Edge k is opposite vertex k (raster_triangle.hpp).
+// Exact incremental bound of one edge on successive rows (a Bresenham walk of the fill
+// rule, no division per row). For a left edge (A > 0) `x` is the first covered x of the
+// row, for a right edge (A < 0) one past the last. d = 16|A| (< 2^21), 0 <= f < d, and
+// per row: f += rs; if (f >= d) { f -= d; ++x; } x += qs, where qs d + rs is the row step
+// of the bound's numerator (raster_pieces.cpp derives it). The edge function at pixel x of
+// the current row is recovered exactly from the walk (edge_value below).
+struct EdgeWalk {
+  int32_t x;
+  int32_t f;
+  int32_t qs;
+  int32_t rs;
+  int32_t d;
+};
+
+// An active-list entry: 100 bytes, 4-byte aligned on every target (no 64-bit members).
+// Walk i belongs to edge vertex_of_walk[i] of the screen triangle (setup_active), which is
+// opposite that vertex (raster_triangle.hpp); the per-vertex data (z, colours, normals)
+// are stored in walk order, so weight i = E of walk i pairs with z[i] and v.*[i].
+// Walks 0 .. n_left-1 bound the span on the left, n_left .. n_walk-1 on the right. A
+// triangle with a horizontal edge has n_walk = 2 and keeps that edge's constant-along-the-
+// row value in walk[2] instead (E as int64 in x | f << 32 and its row step 16B in qs).
 struct ActiveTriangle {
-  int64_t r[3];         // E_k at the centre of pixel 0 of the current row (Q.8)
-  int32_t a16[3];       // E_k step per pixel (16 A_k)
-  int32_t b16[3];       // E_k step per row (16 B_k)
+  EdgeWalk walk[3];
   uint32_t z[3];        // near / w per vertex, Q0.28
-  int32_t dzdx;         // depth step per pixel, Q0.28 (rounded)
   uint32_t order;       // submission order: global triangle index * 8 + piece
   int16_t y_end;        // first row past the triangle
-  uint16_t object;
-  uint8_t top_left;     // bit k: edge k is a top-left edge
+  uint8_t object;       // index into Scene::objects (RendererLimits::max_objects <= 255)
   uint8_t shading;      // Shading
+  uint8_t layout;       // bits 0-1 n_left, 2-3 n_walk; bit 4 + i: walk i's edge needs E >= 1
+                        // (it is not a top-left edge)
+  uint8_t weight_shift;  // interpolation weights E_k z_k >> weight_shift are < 2^31
   union {
     PixelRgb8 flat;       // flat colour
     uint16_t color[3][3]; // Gouraud: per-vertex colour, UQ1.15 per channel
@@ -49,12 +68,67 @@ struct ActiveTriangle {
   } v;
 };
 
-// Fills the geometric part of an entry (edges on row y, vertex depths, depth step, y_end;
-// not order, object or shading) from an oriented screen triangle.
-void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y) noexcept;
-// Moves an entry's edge functions to the next row.
-inline void advance_active(ActiveTriangle& a) noexcept {
-  for (int k = 0; k < 3; ++k) a.r[k] += a.b16[k];
+static_assert(sizeof(ActiveTriangle) == 100, "the RAM formula in renderer.hpp counts 100 B per entry");
+
+inline int n_left(const ActiveTriangle& a) noexcept { return a.layout & 3; }
+inline int n_walk(const ActiveTriangle& a) noexcept { return (a.layout >> 2) & 3; }
+// 1 when walk i's edge is not top-left (covered needs E >= 1), else 0.
+inline int32_t edge_need(const ActiveTriangle& a, int i) noexcept { return (a.layout >> (4 + i)) & 1; }
+
+// Fills the geometric part of an entry (edge walks on row y, vertex depths, y_end; not
+// order, object or shading) from an oriented screen triangle. vertex_of_walk (if given)
+// receives the screen vertex whose data goes to index i of z and v.
+void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y,
+                  int vertex_of_walk[3] = nullptr) noexcept;
+
+// Moves an entry's edge walks to the next row.
+inline void step_walk(EdgeWalk& w) noexcept {
+  w.f += w.rs;
+  if (w.f >= w.d) {
+    w.f -= w.d;
+    ++w.x;
+  }
+  w.x += w.qs;
 }
+inline int64_t horizontal_value(const ActiveTriangle& a) noexcept {
+  return static_cast<int64_t>((static_cast<uint64_t>(static_cast<uint32_t>(a.walk[2].f)) << 32) |
+                              static_cast<uint32_t>(a.walk[2].x));
+}
+inline void advance_active(ActiveTriangle& a) noexcept {
+  step_walk(a.walk[0]);
+  step_walk(a.walk[1]);
+  if (n_walk(a) == 3) {
+    step_walk(a.walk[2]);
+  } else {
+    const uint64_t v = static_cast<uint64_t>(horizontal_value(a)) +
+                       static_cast<uint64_t>(static_cast<int64_t>(a.walk[2].qs));
+    a.walk[2].x = static_cast<int32_t>(static_cast<uint32_t>(v));
+    a.walk[2].f = static_cast<int32_t>(static_cast<uint32_t>(v >> 32));
+  }
+}
+
+// Unclipped span bounds of the current row: first covered x and one past the last (empty
+// when lo >= hi, also when a horizontal edge excludes the row).
+inline void row_bounds(const ActiveTriangle& a, int32_t* lo, int32_t* hi) noexcept {
+  const int nl = n_left(a);
+  int32_t l = a.walk[0].x;
+  int32_t h = a.walk[nl].x;
+  if (n_walk(a) == 3) {
+    if (nl == 2) {
+      if (a.walk[1].x > l) l = a.walk[1].x;
+    } else if (a.walk[2].x < h) {
+      h = a.walk[2].x;
+    }
+  } else if (horizontal_value(a) < edge_need(a, 2)) {
+    h = l;
+  }
+  *lo = l;
+  *hi = h;
+}
+
+// E of walk i at the centre of pixel x of the current row, exactly (Q.8, raster_triangle.hpp).
+void edge_values(const ActiveTriangle& a, int32_t x, int64_t e[3]) noexcept;
+// dE / dx per pixel (16 A) of walk i.
+void edge_steps(const ActiveTriangle& a, int32_t de[3]) noexcept;
 
 }  // namespace fixel

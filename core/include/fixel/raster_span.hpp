@@ -38,6 +38,8 @@ bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x
 
 // Depth (near / w, Q0.28) at the centre of pixel x of the current row (x inside the span).
 int32_t depth_at(const ActiveTriangle& a, int32_t x) noexcept;
+// Depth step per pixel along a row (Q0.28, rounded): sum(16 A_k z_k) / area2.
+int32_t depth_step(const ActiveTriangle& a) noexcept;
 
 struct SpanContext {
   PixelFormat format;

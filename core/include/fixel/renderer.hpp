@@ -63,7 +63,7 @@ struct RendererLimits {
   uint32_t max_vertices = 0;        // sum of vertex_count over the scene's objects
   uint32_t max_triangles = 0;       // sum of triangle_count, at most 65534
   uint16_t max_active = 48;         // triangles overlapping one row, at most 254
-  uint16_t max_objects = 1;         // objects per scene
+  uint16_t max_objects = 1;         // objects per scene, at most 255
   // false: 4-byte screen cache (x, y) per vertex; back faces, zero-area and off-screen
   // triangles are culled before bucketing. true: 2 bytes (y only) per vertex; those are
   // bucketed and culled when their first row is reached (less RAM, more CPU). The image
