@@ -139,6 +139,8 @@ inline void weights(const ActiveTriangle& a, bool affine, int32_t x, int64_t w[3
 // [0, 255 << 16] because the weights are >= 0 at covered pixels.
 struct GouraudEval {
   const ActiveTriangle* a;
+  bool small;        // area2 < 2^31: 32-bit edge values (e32), else 64-bit (e0)
+  uint32_t e32[3];
   int64_t e0[3];
   int32_t de[3];
   int32_t x0;
@@ -148,9 +150,16 @@ struct GouraudEval {
   void init(const ActiveTriangle& t, int32_t x, bool affine) noexcept {
     a = &t;
     x0 = x;
-    edge_values(t, x, e0);
+    small = small_area(t);
     edge_steps(t, de);
-    const int ab = bit_length64(static_cast<uint64_t>(e0[0] + e0[1] + e0[2]));  // area2
+    int ab;  // bits of area2 = the sum of the edge functions
+    if (small) {
+      edge_values32(t, x, e32);
+      ab = 32 - __builtin_clz((e32[0] + e32[1] + e32[2]) | 1u);
+    } else {
+      edge_values(t, x, e0);
+      ab = bit_length64(static_cast<uint64_t>(e0[0] + e0[1] + e0[2]));
+    }
     es = ab > 15 ? ab - 15 : 0;
     uint32_t zmax = t.z[0] > t.z[1] ? t.z[0] : t.z[1];
     if (t.z[2] > zmax) zmax = t.z[2];
@@ -159,7 +168,10 @@ struct GouraudEval {
     for (int k = 0; k < 3; ++k) zq[k] = affine ? 1u : t.z[k] >> zs;
   }
 
+  // Weight k at x0 + dx; both paths give the same value (E is exact either way).
   uint32_t weight(int k, int32_t dx) const noexcept {
+    if (small)
+      return ((e32[k] + static_cast<uint32_t>(de[k]) * static_cast<uint32_t>(dx)) >> es) * zq[k];
     const int64_t e = e0[k] + int64_t{de[k]} * dx;
     return (e <= 0 ? 0u : static_cast<uint32_t>(e >> es)) * zq[k];
   }

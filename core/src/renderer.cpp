@@ -507,7 +507,8 @@ struct RowShader {
     covered += static_cast<uint32_t>(x1 - x0);
   }
   // Overlapping spans xorder[b .. e) over [cx0, cx1): per-pixel depth, then the runs.
-  // The nearest wins; on equal depth the triangle submitted first; depth 0 never wins.
+  // The nearest wins; on equal depth the triangle submitted first. Every pixel some span
+  // covers is covered, as where spans do not overlap.
   void cluster(int b, int e, int32_t cx0, int32_t cx1) noexcept {
     const int32_t w = f.vp.width;
     int32_t* d = f.depth;
@@ -524,7 +525,7 @@ struct RowShader {
       int32_t z = depth_at(a, x0);
       const int32_t dz = depth_step(a);
       for (int32_t x = x0; x < x1; ++x) {
-        if (z > d[x] || (z == d[x] && win[x] != kNoWinner && a.order < f.act[win[x]].order)) {
+        if (win[x] == kNoWinner || z > d[x] || (z == d[x] && a.order < f.act[win[x]].order)) {
           d[x] = z;
           win[x] = slot;
         }

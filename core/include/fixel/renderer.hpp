@@ -8,24 +8,28 @@
 //  2. triangle pass: back faces, zero-area and off-screen triangles are culled; the rest
 //     are linked into a bucket list by their first row (one uint16 link per triangle);
 //     triangles with a flagged vertex are clipped (near, far, guard band) first;
-//  3. per row: triangles whose first row it is are set up (edge functions, depth plane,
-//     per-vertex colours or normals) into the active list, sorted by submission order;
-//     visibility is resolved over the row into one depth line and one winner line;
-//     then each run of pixels won by one triangle is shaded, exactly once per pixel;
-//     finished rows are packed into the band buffer and handed to the LineSink.
+//  3. per row: triangles whose first row it is are set up into the active list (exact
+//     incremental edge walks, raster_active.hpp; depths and per-vertex colours or normals);
+//     the active entries are kept sorted by span start (insertion sort, the order changes
+//     little from row to row) and swept left to right: a span that overlaps no other is
+//     visible as it is and shaded directly; where spans overlap, visibility is resolved per
+//     pixel into the depth and winner lines first and then each run is shaded, so every
+//     covered pixel is shaded exactly once; gaps get the background. Finished rows are
+//     packed into the band buffer and handed to the LineSink.
 //
 // Renderer RAM (ram_bytes in the stats; all of it in the caller's arena, no heap):
 //   sizeof(Renderer)
-//   + max_objects * (ObjectXform + FastShading)        per-object frame state (~460 B)
+//   + max_objects * (ObjectXform + FastShading)        per-object frame state (~470 B)
 //   + 4 * max_vertices (2 with compact_cache)           screen cache
 //   + 2 * max_triangles + 2 * max_height                bucket links and heads
 //   + 5 * max_width                                     depth line (int32) + winner line (uint8)
 //   + max_band_lines * max_width * max_bytes_per_pixel  the band being filled
-//   + sizeof(ActiveTriangle) * max_active               active list (96 B each, raster_active.hpp)
+//   + (100 + 1) * max_active                            active list (raster_active.hpp) + x order
 //   + alignment padding (< 8 per array)
-// Stack (not in ram_bytes): about 2 KiB in the clipping path (pieces and clip buffers).
+// Stack (not in ram_bytes): the deepest path is the span loop, 2.6 KiB measured on the
+// micro:bit (painted stack); the clipper's buffers are in separate, non-inlined frames.
 // S1 (1106 vertices, 2208 triangles, 240 x 240 RGB565, 1 line, 48 active, 1 object)
-// measures 16136 bytes, 13928 with compact_cache; tests/unit/raster_ram.cpp asserts
+// measures 16376 bytes, 14168 with compact_cache; tests/unit/raster_ram.cpp asserts
 // <= 16384 and <= 14336 from the stats. The peak active count on S1 is 42.
 //
 // Shading, per object: flat (one colour per face, from the face normal at the centroid),
