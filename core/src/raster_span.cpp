@@ -53,6 +53,9 @@ constexpr Lut565 make_565(bool big_endian, bool bgr) noexcept {
   return l;
 }
 // Indexed by PixelFormat (rgb565_be, rgb565_le, bgr565_be, bgr565_le are 0..3).
+static_assert(static_cast<int>(PixelFormat::rgb565_be) == 0 && static_cast<int>(PixelFormat::rgb565_le) == 1 &&
+                  static_cast<int>(PixelFormat::bgr565_be) == 2 && static_cast<int>(PixelFormat::bgr565_le) == 3,
+              "kLut565 is indexed by the 16-bit formats' enum values");
 constexpr Lut565 kLut565[4] = {make_565(true, false), make_565(false, false), make_565(true, true),
                                make_565(false, true)};
 
@@ -497,17 +500,18 @@ int32_t depth_step(const ActiveTriangle& a) noexcept {
 void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, int32_t x1,
               uint8_t* line) noexcept {
   if (x1 <= x0) return;
-  if (bits_per_pixel(f) == 16 && !dither) {
-    const bool be = f == PixelFormat::rgb565_be || f == PixelFormat::bgr565_be;
-    const bool bgr = f == PixelFormat::bgr565_be || f == PixelFormat::bgr565_le;
-    const uint32_t hi = bgr ? c.b : c.r, lo = bgr ? c.r : c.b;
-    const uint32_t v = (uint32_t{kQ5.v[hi]} << 11) | (uint32_t{kQ6.v[c.g]} << 5) | kQ5.v[lo];
-    const uint8_t b0 = static_cast<uint8_t>(be ? v >> 8 : v & 0xFFu);
-    const uint8_t b1 = static_cast<uint8_t>(be ? v & 0xFFu : v >> 8);
-    for (uint8_t* p = line + 2 * x0; p < line + 2 * x1; p += 2) {
-      p[0] = b0;
-      p[1] = b1;
+  if (static_cast<int>(f) < 4 && !dither) {  // the four 16-bit formats (kLut565's order)
+    const Lut565& l = kLut565[static_cast<int>(f)];
+    const uint16_t v = static_cast<uint16_t>(l.r[c.r] | l.g[c.g] | l.b[c.b]);
+    uint8_t* p = line + 2 * x0;
+    uint8_t* const end = line + 2 * x1;
+    if ((x0 & 1) != 0) {  // to a 4-byte boundary (lines start 8-aligned, stride is even)
+      __builtin_memcpy(p, &v, 2);
+      p += 2;
     }
+    const uint32_t vv = uint32_t{v} | (uint32_t{v} << 16);  // two pixels, either byte order
+    for (; end - p >= 4; p += 4) __builtin_memcpy(p, &vv, 4);
+    if (p != end) __builtin_memcpy(p, &v, 2);
     return;
   }
   fill_span(f, c, static_cast<uint32_t>(x1 - x0), line, static_cast<uint32_t>(x0),

@@ -496,6 +496,12 @@ struct RowShader {
   }
   void span(uint8_t slot, int32_t x0, int32_t x1) noexcept {
     const ActiveTriangle& a = f.act[slot];
+    covered += static_cast<uint32_t>(x1 - x0);
+    if (a.shading == static_cast<uint8_t>(Shading::flat)) {  // no span context needed
+      fill_run(f.tgt.format, f.tgt.dither, a.v.flat, y, x0, x1, line);
+      shaded += static_cast<uint32_t>(x1 - x0);
+      return;
+    }
     if (a.object != ctx_object) {
       const SceneObject& so = f.scene->objects[a.object];
       const ObjectFrame& of = f.obj[a.object];
@@ -504,7 +510,6 @@ struct RowShader {
       ctx_object = a.object;
     }
     shaded += shade_span(ctx, a, y, x0, x1, line);
-    covered += static_cast<uint32_t>(x1 - x0);
   }
   // Overlapping spans xorder[b .. e) over [cx0, cx1): per-pixel depth, then the runs.
   // The nearest wins; on equal depth the triangle submitted first. Every pixel some span
