@@ -21,7 +21,7 @@ void put_be16(uint8_t* p, uint16_t v) {
 
 DcsPanel::DcsPanel(Bus& bus, const DcsPanelDesc& desc, uint8_t rotation, PixelFormat format,
                    InitSeq init_override) noexcept
-    : bus_(bus),
+    : BusPanel(bus),
       desc_(desc),
       init_(init_override.empty() ? desc.init : init_override),
       rotation_(static_cast<uint8_t>(rotation & 3u)),
@@ -62,9 +62,7 @@ BusStatus DcsPanel::init() noexcept {
   send_colmod();
   send_command(bus_, dcs::MADCTL, &madctl_, 1, Dc::data);
   bus_.set_backlight(true);
-  bus_.flush();
-  status_ = bus_.status();
-  return status_;
+  return finish_init();
 }
 
 void DcsPanel::set_window(uint16_t x0, uint16_t y0, uint16_t x1, uint16_t y1) noexcept {
@@ -80,11 +78,7 @@ void DcsPanel::set_window(uint16_t x0, uint16_t y0, uint16_t x1, uint16_t y1) no
 
 bool DcsPanel::begin_frame(const FrameInfo& info) noexcept {
   in_frame_ = false;
-  if (info.width != width_ || info.height != height_ || !accepts(info.format)) {
-    status_ = BusStatus::protocol;
-    return false;
-  }
-  if (!frame_rect(rect_)) return false;
+  if (!start_frame(info, rect_)) return false;
   bus_.clear_status();
   info_ = info;
   if (info.format != frame_format_) {
@@ -111,12 +105,5 @@ bool DcsPanel::write_lines(uint16_t y, uint16_t count, const uint8_t* data) noex
   return bus_.status() == BusStatus::ok;
 }
 
-void DcsPanel::end_frame(bool ok) noexcept {
-  if (in_frame_) bus_.flush();
-  status_ = bus_.status();
-  if (!ok && status_ == BusStatus::ok) status_ = BusStatus::protocol;
-  in_frame_ = false;
-  dirty_ = Rect{};
-}
 
 }  // namespace fixel::display

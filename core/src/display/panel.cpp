@@ -18,4 +18,26 @@ bool Panel::frame_rect(Rect& out) const noexcept {
   return !out.empty();
 }
 
+bool Panel::start_frame(const FrameInfo& info, Rect& out) noexcept {
+  if (info.width != width() || info.height != height() || !accepts(info.format)) {
+    status_ = BusStatus::protocol;
+    return false;
+  }
+  return frame_rect(out);
+}
+
+void BusPanel::end_frame(bool ok) noexcept {
+  if (in_frame_) bus_.flush();
+  status_ = bus_.status();
+  if (!ok && status_ == BusStatus::ok) status_ = BusStatus::protocol;
+  in_frame_ = false;
+  dirty_ = Rect{};
+}
+
+BusStatus BusPanel::finish_init() noexcept {
+  bus_.flush();
+  status_ = bus_.status();
+  return status_;
+}
+
 }  // namespace fixel::display

@@ -33,18 +33,12 @@ BusStatus Ssd0323Panel::init() noexcept {
   bus_.set_reset(false);
   bus_.delay_ms(1);
   run_init_seq(bus_, init_seq(kInit), Dc::command);
-  bus_.flush();
-  status_ = bus_.status();
-  return status_;
+  return finish_init();
 }
 
 bool Ssd0323Panel::begin_frame(const FrameInfo& info) noexcept {
   in_frame_ = false;
-  if (info.width != width() || info.height != height() || info.format != format()) {
-    status_ = BusStatus::protocol;
-    return false;
-  }
-  if (!frame_rect(rect_)) return false;
+  if (!start_frame(info, rect_)) return false;
   // Whole bytes: x0 even, x1 odd.
   const uint16_t x1 = static_cast<uint16_t>((rect_.x + rect_.w - 1u) | 1u);
   rect_.x = static_cast<uint16_t>(rect_.x & ~1u);
@@ -69,12 +63,5 @@ bool Ssd0323Panel::write_lines(uint16_t y, uint16_t count, const uint8_t* data) 
   return bus_.status() == BusStatus::ok;
 }
 
-void Ssd0323Panel::end_frame(bool ok) noexcept {
-  if (in_frame_) bus_.flush();
-  status_ = bus_.status();
-  if (!ok && status_ == BusStatus::ok) status_ = BusStatus::protocol;
-  in_frame_ = false;
-  dirty_ = Rect{};
-}
 
 }  // namespace fixel::display

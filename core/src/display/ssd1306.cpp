@@ -21,7 +21,7 @@ constexpr uint8_t kInit[] = {
 }  // namespace
 
 Ssd1306Panel::Ssd1306Panel(Bus& bus, uint8_t rotation, uint16_t rows) noexcept
-    : bus_(bus), flipped_((rotation & 3u) == 2), rows_(rows == 32 ? 32 : 64) {}
+    : BusPanel(bus), flipped_((rotation & 3u) == 2), rows_(rows == 32 ? 32 : 64) {}
 
 BusStatus Ssd1306Panel::init() noexcept {
   bus_.clear_status();
@@ -41,18 +41,12 @@ BusStatus Ssd1306Panel::init() noexcept {
   send_command(bus_, com, nullptr, 0, Dc::command);
   send_command(bus_, 0xAF, nullptr, 0, Dc::command);
   bus_.delay_ms(100);  // VCC settles after display on
-  bus_.flush();
-  status_ = bus_.status();
-  return status_;
+  return finish_init();
 }
 
 bool Ssd1306Panel::begin_frame(const FrameInfo& info) noexcept {
   in_frame_ = false;
-  if (info.width != width() || info.height != height() || info.format != format()) {
-    status_ = BusStatus::protocol;
-    return false;
-  }
-  if (!frame_rect(rect_)) return false;
+  if (!start_frame(info, rect_)) return false;
   const uint16_t y1 = static_cast<uint16_t>((rect_.y + rect_.h - 1u) | 7u);
   rect_.y = static_cast<uint16_t>(rect_.y & ~7u);
   rect_.h = static_cast<uint16_t>(y1 + 1 - rect_.y);
@@ -85,12 +79,5 @@ bool Ssd1306Panel::write_lines(uint16_t y, uint16_t count, const uint8_t* data) 
   return bus_.status() == BusStatus::ok;
 }
 
-void Ssd1306Panel::end_frame(bool ok) noexcept {
-  if (in_frame_) bus_.flush();
-  status_ = bus_.status();
-  if (!ok && status_ == BusStatus::ok) status_ = BusStatus::protocol;
-  in_frame_ = false;
-  dirty_ = Rect{};
-}
 
 }  // namespace fixel::display

@@ -25,7 +25,7 @@ constexpr uint8_t kInit[] = {
 }  // namespace
 
 Ssd1351Panel::Ssd1351Panel(Bus& bus, uint8_t rotation, uint16_t rows) noexcept
-    : bus_(bus), rotation_(static_cast<uint8_t>(rotation & 3u)), rows_(rows == 96 ? 96 : 128) {}
+    : BusPanel(bus), rotation_(static_cast<uint8_t>(rotation & 3u)), rows_(rows == 96 ? 96 : 128) {}
 
 uint8_t Ssd1351Panel::remap() const noexcept {
   switch (rotation_) {
@@ -45,18 +45,12 @@ BusStatus Ssd1351Panel::init() noexcept {
   run_init_seq(bus_, init_seq(kInit), Dc::data);
   const uint8_t r = remap();
   send_command(bus_, ssd1351::SET_REMAP, &r, 1, Dc::data);
-  bus_.flush();
-  status_ = bus_.status();
-  return status_;
+  return finish_init();
 }
 
 bool Ssd1351Panel::begin_frame(const FrameInfo& info) noexcept {
   in_frame_ = false;
-  if (info.width != width() || info.height != height() || info.format != format()) {
-    status_ = BusStatus::protocol;
-    return false;
-  }
-  if (!frame_rect(rect_)) return false;
+  if (!start_frame(info, rect_)) return false;
   bus_.clear_status();
   stride_ = info.stride;
   const uint8_t x0 = static_cast<uint8_t>(rect_.x), x1 = static_cast<uint8_t>(rect_.x + rect_.w - 1);
@@ -81,12 +75,5 @@ bool Ssd1351Panel::write_lines(uint16_t y, uint16_t count, const uint8_t* data) 
   return bus_.status() == BusStatus::ok;
 }
 
-void Ssd1351Panel::end_frame(bool ok) noexcept {
-  if (in_frame_) bus_.flush();
-  status_ = bus_.status();
-  if (!ok && status_ == BusStatus::ok) status_ = BusStatus::protocol;
-  in_frame_ = false;
-  dirty_ = Rect{};
-}
 
 }  // namespace fixel::display

@@ -46,7 +46,7 @@ extern const DcsPanelDesc kGc9a01_240x240;   // 1.28" round IPS
 // Looks a built-in up by name ("st7789-240x240", ...); nullptr when unknown.
 const DcsPanelDesc* find_dcs_panel(const char* name);
 
-class DcsPanel final : public Panel {
+class DcsPanel final : public BusPanel {
  public:
   // `init_override`, when not empty, replaces the description's sequence
   // (e.g. a Linux panel-mipi-dbi file, mipi_dbi_file.hpp).
@@ -63,7 +63,6 @@ class DcsPanel final : public Panel {
 
   bool begin_frame(const FrameInfo& info) noexcept override;
   bool write_lines(uint16_t y, uint16_t count, const uint8_t* data) noexcept override;
-  void end_frame(bool ok) noexcept override;
 
   // Exposed for tests and the bytes-on-the-wire report.
   uint8_t madctl() const noexcept { return madctl_; }
@@ -74,7 +73,6 @@ class DcsPanel final : public Panel {
 
  private:
   void send_colmod() noexcept;
-  Bus& bus_;
   const DcsPanelDesc& desc_;
   InitSeq init_;
   uint8_t rotation_;
@@ -82,9 +80,7 @@ class DcsPanel final : public Panel {
   PixelFormat frame_format_;
   uint8_t madctl_ = 0;
   uint16_t width_ = 0, height_ = 0, xoff_ = 0, yoff_ = 0;
-  Rect rect_{};
   FrameInfo info_{};
-  bool in_frame_ = false;
 };
 
 }  // namespace fixel::display

@@ -39,8 +39,29 @@ class Panel : public LineSink {
   // The rectangle the current frame sends: dirty_ clipped, or the full panel.
   // Returns false when the clipped rectangle is empty.
   bool frame_rect(Rect& out) const noexcept;
+  // begin_frame's common part: the frame must have the panel's size and a format it
+  // accepts (else status_ = protocol), then out = frame_rect. False: refuse the frame.
+  bool start_frame(const FrameInfo& info, Rect& out) noexcept;
   Rect dirty_{};
   BusStatus status_ = BusStatus::ok;
+};
+
+// A panel behind a display::Bus (every panel driver in core/): owns the bus reference, the
+// current frame's rectangle and the end-of-frame and end-of-init bookkeeping they share.
+class BusPanel : public Panel {
+ public:
+  // Flushes a started frame; the frame's status is the bus's, or protocol when the
+  // renderer reports a failed frame on a healthy bus. Clears the dirty rectangle.
+  void end_frame(bool ok) noexcept override;
+
+ protected:
+  explicit BusPanel(Bus& bus) noexcept : bus_(bus) {}
+  ~BusPanel() = default;
+  // The last step of init(): flush, then the bus status is the init's.
+  BusStatus finish_init() noexcept;
+  Bus& bus_;
+  Rect rect_{};
+  bool in_frame_ = false;
 };
 
 }  // namespace fixel::display

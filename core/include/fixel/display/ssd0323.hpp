@@ -26,22 +26,18 @@ constexpr uint8_t DISPLAY_OFF = 0xAE;
 constexpr uint8_t kRemap = 0x52;  // nibble order, COM remap, COM split; horizontal increment
 }  // namespace ssd0323
 
-class Ssd0323Panel final : public Panel {
+class Ssd0323Panel final : public BusPanel {
  public:
-  explicit Ssd0323Panel(Bus& bus) noexcept : bus_(bus) {}
+  explicit Ssd0323Panel(Bus& bus) noexcept : BusPanel(bus) {}
   BusStatus init() noexcept override;
   uint16_t width() const noexcept override { return 128; }
   uint16_t height() const noexcept override { return 64; }
   PixelFormat format() const noexcept override { return PixelFormat::grey4; }
   bool begin_frame(const FrameInfo& info) noexcept override;
   bool write_lines(uint16_t y, uint16_t count, const uint8_t* data) noexcept override;
-  void end_frame(bool ok) noexcept override;
 
  private:
-  Bus& bus_;
-  Rect rect_{};
   size_t stride_ = 0;
-  bool in_frame_ = false;
 };
 
 }  // namespace fixel::display

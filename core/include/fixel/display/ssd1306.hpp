@@ -23,7 +23,7 @@ constexpr uint8_t COM_SCAN_INC = 0xC0;
 constexpr uint8_t COM_SCAN_DEC = 0xC8;
 }  // namespace ssd1306
 
-class Ssd1306Panel final : public Panel {
+class Ssd1306Panel final : public BusPanel {
  public:
   Ssd1306Panel(Bus& bus, uint8_t rotation, uint16_t rows = 64) noexcept;
   BusStatus init() noexcept override;
@@ -32,15 +32,11 @@ class Ssd1306Panel final : public Panel {
   PixelFormat format() const noexcept override { return PixelFormat::mono1; }
   bool begin_frame(const FrameInfo& info) noexcept override;
   bool write_lines(uint16_t y, uint16_t count, const uint8_t* data) noexcept override;
-  void end_frame(bool ok) noexcept override;
 
  private:
-  Bus& bus_;
   bool flipped_;
   uint16_t rows_;
-  Rect rect_{};
   size_t stride_ = 0;
-  bool in_frame_ = false;
   uint8_t page_[128] = {};  // one page being assembled (RAM: 128 bytes)
 };
 

@@ -26,7 +26,7 @@ constexpr uint8_t DISPLAY_ON = 0xAF;
 constexpr uint8_t DISPLAY_OFF = 0xAE;
 }  // namespace ssd1351
 
-class Ssd1351Panel final : public Panel {
+class Ssd1351Panel final : public BusPanel {
  public:
   Ssd1351Panel(Bus& bus, uint8_t rotation, uint16_t rows = 128) noexcept;
   BusStatus init() noexcept override;
@@ -35,17 +35,13 @@ class Ssd1351Panel final : public Panel {
   PixelFormat format() const noexcept override { return PixelFormat::rgb565_be; }
   bool begin_frame(const FrameInfo& info) noexcept override;
   bool write_lines(uint16_t y, uint16_t count, const uint8_t* data) noexcept override;
-  void end_frame(bool ok) noexcept override;
   uint8_t remap() const noexcept;
 
  private:
   bool vertical() const noexcept { return (rotation_ & 1u) != 0; }
-  Bus& bus_;
   uint8_t rotation_;
   uint16_t rows_;
-  Rect rect_{};
   size_t stride_ = 0;
-  bool in_frame_ = false;
 };
 
 }  // namespace fixel::display
