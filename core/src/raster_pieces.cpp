@@ -18,24 +18,35 @@ void swap_vertices_1_2(TrianglePiece& p) noexcept {
   }
 }
 
+// floor(n / d) for d > 0; the 32-bit division when n fits (it nearly always does on screen:
+// a 64-bit division is a library call on Cortex-M), the exact 64-bit one otherwise.
+int64_t floor_div_fast(int64_t n, int64_t d) noexcept {
+  if (n >= INT32_MIN && n <= INT32_MAX && d <= INT32_MAX) {
+    const int32_t n32 = static_cast<int32_t>(n), d32 = static_cast<int32_t>(d);
+    const int32_t q = n32 / d32;  // truncates toward zero
+    return (n32 % d32 != 0 && n32 < 0) ? q - 1 : q;
+  }
+  return floor_div(n, d);
+}
+
 // Walk of edge e from row y: see EdgeWalk. r = E at the centre of pixel 0 of row y.
 EdgeWalk make_walk(const EdgeFn& e, int64_t r, int32_t need) noexcept {
   EdgeWalk w{};
   if (e.a > 0) {  // left: x = ceil((need - r) / d); per row the numerator drops by 16B
     const int64_t d = int64_t{e.a} * 16, n = need - r;
-    const int64_t x = ceil_div(n, d);
+    const int64_t x = -floor_div_fast(-n, d);
     w.x = static_cast<int32_t>(x);
     w.f = static_cast<int32_t>(d - 1 - (x * d - n));
-    const int64_t t = -int64_t{e.b} * 16, q = floor_div(t, d);
+    const int64_t t = -int64_t{e.b} * 16, q = floor_div_fast(t, d);
     w.qs = static_cast<int32_t>(q);
     w.rs = static_cast<int32_t>(t - q * d);
     w.d = static_cast<int32_t>(d);
   } else {  // right: x = floor((r - need) / d) + 1; per row the numerator grows by 16B
     const int64_t d = -int64_t{e.a} * 16, m = r - need;
-    const int64_t x = floor_div(m, d);
+    const int64_t x = floor_div_fast(m, d);
     w.x = static_cast<int32_t>(x + 1);
     w.f = static_cast<int32_t>(m - x * d);
-    const int64_t t = int64_t{e.b} * 16, q = floor_div(t, d);
+    const int64_t t = int64_t{e.b} * 16, q = floor_div_fast(t, d);
     w.qs = static_cast<int32_t>(q);
     w.rs = static_cast<int32_t>(t - q * d);
     w.d = static_cast<int32_t>(d);
