@@ -175,7 +175,10 @@ Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept {
 
 uint32_t depth_q28(const Viewport& vp, Q16_16 w) noexcept {
   if (w.raw <= vp.near_plane.raw) return 1u << 28;
-  const int64_t z = (int64_t{vp.near_plane.raw} << 28) / w.raw;
+  // near < w, so the quotient is < 2^28: the 32-bit-operand division applies when near > 0.
+  const int64_t z = vp.near_plane.raw > 0
+                        ? udiv64_32(static_cast<uint64_t>(vp.near_plane.raw) << 28, static_cast<uint32_t>(w.raw))
+                        : (int64_t{vp.near_plane.raw} << 28) / w.raw;
   return z < 1 ? 1u : static_cast<uint32_t>(z);
 }
 
@@ -183,8 +186,8 @@ bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out) noexcept {
   const int32_t w = eye.z.raw == INT32_MIN ? INT32_MAX : -eye.z.raw;  // no overflow
   if (eye.z.raw == INT32_MIN || w < vp.near_plane.raw || w > vp.far_plane.raw) return false;
   const int64_t den = int64_t{w} << 12;  // f x / w in Q.4 = f.raw x.raw / (w.raw 2^12)
-  const int64_t ox = div_round64(int64_t{vp.focal_px.raw} * eye.x.raw, den);
-  const int64_t oy = div_round64(int64_t{vp.focal_px.raw} * eye.y.raw, den);
+  const int64_t ox = div_round64_den32(int64_t{vp.focal_px.raw} * eye.x.raw, den);
+  const int64_t oy = div_round64_den32(int64_t{vp.focal_px.raw} * eye.y.raw, den);
   const int64_t sx = int64_t{vp.width} * 8 + ox;
   const int64_t sy = int64_t{vp.height} * 8 - oy;
   const int64_t g = int64_t{vp.guard_px} * 16;

@@ -158,3 +158,21 @@ TEST_CASE("host_convert: range checks report failure, rounding to nearest") {
   CHECK(v.y.raw == (1 << 30));
   CHECK_FALSE(to_fixed(0.0, 2.5, 0.0, v));
 }
+
+TEST_CASE("udiv64_32 and div_round64_den32 equal the 64-bit divisions") {
+  std::mt19937_64 rng(64);
+  for (int i = 0; i < 300000; ++i) {
+    const int dbits = 1 + static_cast<int>(rng() % 32);
+    uint32_t d = static_cast<uint32_t>(rng() >> (64 - dbits)) | (1u << (dbits - 1));
+    if (i % 17 == 0) d = 0xFFFFFFFFu - static_cast<uint32_t>(rng() % 3);
+    // n with n / d < 2^32: the high word below d.
+    const uint64_t hi = d == 1 ? 0 : rng() % d;
+    const uint64_t n = (hi << 32) | (rng() & 0xFFFFFFFFu);
+    uint32_t r = 0;
+    const uint32_t q = fixel::udiv64_32(n, d, &r);
+    REQUIRE(q == n / d);
+    REQUIRE(r == n % d);
+    const int64_t num = static_cast<int64_t>(rng() >> (1 + rng() % 40)) * (i % 2 == 0 ? 1 : -1);
+    REQUIRE(fixel::div_round64_den32(num, d) == fixel::div_round64(num, d));
+  }
+}

@@ -173,6 +173,47 @@ constexpr int64_t div_round64(int64_t num, int64_t den) noexcept {
   return num >= 0 ? (num + half) / den : -((-num + half) / den);
 }
 
+// n / d for a 64-bit n and a 32-bit d != 0 whose quotient fits 32 bits ((n >> 32) < d),
+// exactly (the remainder too, if asked), with 32-bit divisions and products only: Knuth's
+// algorithm D on two 16-bit digits. Cortex-M has no 64-bit divide (a 64/64 library call
+// costs ~100-200 instructions; this is two UDIVs on M3). tests/unit/fixed.cpp checks it.
+constexpr uint32_t udiv64_32(uint64_t n, uint32_t d, uint32_t* rem = nullptr) noexcept {
+  const uint32_t u1 = static_cast<uint32_t>(n >> 32), u0 = static_cast<uint32_t>(n);
+  const int s = __builtin_clz(d);
+  const uint32_t v = d << s;
+  const uint32_t vn1 = v >> 16, vn0 = v & 0xFFFFu;
+  const uint32_t un32 = s == 0 ? u1 : (u1 << s) | (u0 >> (32 - s));
+  const uint32_t un10 = u0 << s;
+  const uint32_t un1 = un10 >> 16, un0 = un10 & 0xFFFFu;
+  uint32_t q1 = un32 / vn1, rhat = un32 - q1 * vn1;
+  while (q1 > 0xFFFFu || q1 * vn0 > ((rhat << 16) | un1)) {
+    --q1;
+    rhat += vn1;
+    if (rhat > 0xFFFFu) break;
+  }
+  const uint32_t un21 = (un32 << 16) + un1 - q1 * v;  // modulo 2^32, as the algorithm needs
+  uint32_t q0 = un21 / vn1;
+  rhat = un21 - q0 * vn1;
+  while (q0 > 0xFFFFu || q0 * vn0 > ((rhat << 16) | un0)) {
+    --q0;
+    rhat += vn1;
+    if (rhat > 0xFFFFu) break;
+  }
+  if (rem != nullptr) *rem = ((un21 << 16) + un0 - q0 * v) >> s;
+  return (q1 << 16) | q0;
+}
+
+// div_round64 for 0 < den < 2^32, through udiv64_32 when the quotient fits 32 bits: the same
+// result, without the 64-bit library division on 32-bit targets.
+constexpr int64_t div_round64_den32(int64_t num, int64_t den) noexcept {
+  if (den <= 0 || den > 0xFFFFFFFF) return div_round64(num, den);
+  const uint64_t mag = (num < 0 ? 0u - static_cast<uint64_t>(num) : static_cast<uint64_t>(num)) +
+                       static_cast<uint64_t>(den / 2);
+  if (num == INT64_MIN || (mag >> 32) >= static_cast<uint64_t>(den)) return div_round64(num, den);
+  const int64_t q = udiv64_32(mag, static_cast<uint32_t>(den));
+  return num < 0 ? -q : q;
+}
+
 // ---- the Q-format type -----------------------------------------------------------------------
 
 template <typename S, int F>
