@@ -18,10 +18,11 @@ void swap_vertices_1_2(TrianglePiece& p) noexcept {
   }
 }
 
-// floor(n / d) for d > 0; the 32-bit division when n fits (it nearly always does on screen:
+// floor(n / d) for d > 0; on 32-bit targets the 32-bit division when n fits (it nearly always
+// does on screen; the qemu tests compare those frames with the host's bit for bit:
 // a 64-bit division is a library call on Cortex-M), the exact 64-bit one otherwise.
 int64_t floor_div_fast(int64_t n, int64_t d) noexcept {
-  if (n >= INT32_MIN && n <= INT32_MAX && d <= INT32_MAX) {
+  if (FIXEL_NATIVE_DIV64 == 0 && n >= INT32_MIN && n <= INT32_MAX && d <= INT32_MAX) {
     const int32_t n32 = static_cast<int32_t>(n), d32 = static_cast<int32_t>(d);
     const int32_t q = n32 / d32;  // truncates toward zero
     return (n32 % d32 != 0 && n32 < 0) ? q - 1 : q;

@@ -159,7 +159,7 @@ TEST_CASE("host_convert: range checks report failure, rounding to nearest") {
   CHECK_FALSE(to_fixed(0.0, 2.5, 0.0, v));
 }
 
-TEST_CASE("udiv64_32 and div_round64_den32 equal the 64-bit divisions") {
+TEST_CASE("udiv64_32 (portable and native) and div_round64_den32 equal the 64-bit divisions") {
   std::mt19937_64 rng(64);
   for (int i = 0; i < 300000; ++i) {
     const int dbits = 1 + static_cast<int>(rng() % 32);
@@ -168,11 +168,14 @@ TEST_CASE("udiv64_32 and div_round64_den32 equal the 64-bit divisions") {
     // n with n / d < 2^32: the high word below d.
     const uint64_t hi = d == 1 ? 0 : rng() % d;
     const uint64_t n = (hi << 32) | (rng() & 0xFFFFFFFFu);
-    uint32_t r = 0;
-    const uint32_t q = fixel::udiv64_32(n, d, &r);
+    uint32_t r = 0, r2 = 0;
+    const uint32_t q = fixel::udiv64_32_portable(n, d, &r);
     REQUIRE(q == n / d);
     REQUIRE(r == n % d);
+    REQUIRE(fixel::udiv64_32(n, d, &r2) == q);
+    REQUIRE(r2 == r);
     const int64_t num = static_cast<int64_t>(rng() >> (1 + rng() % 40)) * (i % 2 == 0 ? 1 : -1);
+    REQUIRE(fixel::div_round64_den32(num, d, true) == fixel::div_round64(num, d));
     REQUIRE(fixel::div_round64_den32(num, d) == fixel::div_round64(num, d));
   }
 }

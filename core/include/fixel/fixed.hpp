@@ -173,11 +173,20 @@ constexpr int64_t div_round64(int64_t num, int64_t den) noexcept {
   return num >= 0 ? (num + half) / den : -((-num + half) / den);
 }
 
+// 64-bit targets divide 64-bit integers in one instruction; 32-bit ones call a library
+// routine. The helpers below pick the cheaper exact method per target: the results are the
+// same integers either way, so images stay bit-identical between host and MCU.
+#if defined(__LP64__) || defined(_WIN64)
+#define FIXEL_NATIVE_DIV64 1
+#else
+#define FIXEL_NATIVE_DIV64 0
+#endif
+
 // n / d for a 64-bit n and a 32-bit d != 0 whose quotient fits 32 bits ((n >> 32) < d),
 // exactly (the remainder too, if asked), with 32-bit divisions and products only: Knuth's
 // algorithm D on two 16-bit digits. Cortex-M has no 64-bit divide (a 64/64 library call
 // costs ~100-200 instructions; this is two UDIVs on M3). tests/unit/fixed.cpp checks it.
-constexpr uint32_t udiv64_32(uint64_t n, uint32_t d, uint32_t* rem = nullptr) noexcept {
+constexpr uint32_t udiv64_32_portable(uint64_t n, uint32_t d, uint32_t* rem = nullptr) noexcept {
   const uint32_t u1 = static_cast<uint32_t>(n >> 32), u0 = static_cast<uint32_t>(n);
   const int s = __builtin_clz(d);
   const uint32_t v = d << s;
@@ -203,14 +212,24 @@ constexpr uint32_t udiv64_32(uint64_t n, uint32_t d, uint32_t* rem = nullptr) no
   return (q1 << 16) | q0;
 }
 
-// div_round64 for 0 < den < 2^32, through udiv64_32 when the quotient fits 32 bits: the same
-// result, without the 64-bit library division on 32-bit targets.
-constexpr int64_t div_round64_den32(int64_t num, int64_t den) noexcept {
-  if (den <= 0 || den > 0xFFFFFFFF) return div_round64(num, den);
+// udiv64_32_portable on 32-bit targets, the native division on 64-bit ones (same result).
+constexpr uint32_t udiv64_32(uint64_t n, uint32_t d, uint32_t* rem = nullptr) noexcept {
+#if FIXEL_NATIVE_DIV64
+  if (rem != nullptr) *rem = static_cast<uint32_t>(n % d);
+  return static_cast<uint32_t>(n / d);
+#else
+  return udiv64_32_portable(n, d, rem);
+#endif
+}
+
+// div_round64 for 0 < den < 2^32, through udiv64_32_portable when the quotient fits 32 bits
+// (by default on 32-bit targets): the same result, without the 64-bit library division.
+constexpr int64_t div_round64_den32(int64_t num, int64_t den, bool portable = !FIXEL_NATIVE_DIV64) noexcept {
+  if (!portable || den <= 0 || den > 0xFFFFFFFF) return div_round64(num, den);
   const uint64_t mag = (num < 0 ? 0u - static_cast<uint64_t>(num) : static_cast<uint64_t>(num)) +
                        static_cast<uint64_t>(den / 2);
   if (num == INT64_MIN || (mag >> 32) >= static_cast<uint64_t>(den)) return div_round64(num, den);
-  const int64_t q = udiv64_32(mag, static_cast<uint32_t>(den));
+  const int64_t q = udiv64_32_portable(mag, static_cast<uint32_t>(den));
   return num < 0 ? -q : q;
 }
 
