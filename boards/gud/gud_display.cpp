@@ -47,10 +47,31 @@ bool GudDisplay::set(uint8_t req, uint16_t value, const uint8_t* data, uint16_t 
   return poll_status(what);
 }
 
+// Empty when mode_ in gud_format_ is within the host's limits, else which field is not.
+std::string GudDisplay::check_mode_limits() const {
+  const auto over = [](const char* field, uint64_t v, const char* limit, uint64_t max) {
+    return std::string("mode ") + field + " " + std::to_string(v) + " exceeds the host limit of " +
+           std::to_string(max) + " (GudConfig::" + limit + ")";
+  };
+  if (mode_.hdisplay > cfg_.max_width) return over("hdisplay", mode_.hdisplay, "max_width", cfg_.max_width);
+  if (mode_.vdisplay > cfg_.max_height) return over("vdisplay", mode_.vdisplay, "max_height", cfg_.max_height);
+  const uint64_t bytes = uint64_t{mode_.hdisplay} * mode_.vdisplay * gud::format_bytes(gud_format_);
+  if (bytes > cfg_.max_frame_bytes) {
+    return "mode " + std::to_string(mode_.hdisplay) + "x" + std::to_string(mode_.vdisplay) + " (hdisplay x vdisplay) in " +
+           (gud_format_ == gud::FORMAT_XRGB8888 ? "XRGB8888" : "RGB565") + " needs " + std::to_string(bytes) +
+           " bytes per frame, above the host limit of " + std::to_string(cfg_.max_frame_bytes) +
+           " (GudConfig::max_frame_bytes)";
+  }
+  return "";
+}
+
 BusStatus GudDisplay::init() noexcept {
   status_ = BusStatus::ok;
   error_.clear();
   in_frame_ = false;
+  ready_ = false;
+  strip_.clear();
+  strip_.shrink_to_fit();
   port_.reset();
   int err = kUsbOk;
   port_ = opener_.open(cfg_.usb, &err);
@@ -108,6 +129,9 @@ BusStatus GudDisplay::init() noexcept {
                                   " outside the descriptor's size limits");
     return status_;
   }
+  // Before SET_STATE_CHECK: the device never commits a mode the host will not buffer.
+  const std::string too_big = check_mode_limits();
+  if (!too_big.empty()) { fail(BusStatus::protocol, too_big); return status_; }
   // State, then enable.
   gud::State st;
   st.mode = mode_;
@@ -119,6 +143,7 @@ BusStatus GudDisplay::init() noexcept {
   const uint8_t one = 1;
   if (!set(gud::REQ_SET_CONTROLLER_ENABLE, 0, &one, 1, "SET_CONTROLLER_ENABLE")) return status_;
   set(gud::REQ_SET_DISPLAY_ENABLE, 0, &one, 1, "SET_DISPLAY_ENABLE");
+  ready_ = status_ == BusStatus::ok;
   return status_;
 }
 
@@ -131,6 +156,9 @@ bool GudDisplay::begin_frame(const FrameInfo& info) noexcept {
     if (status_ == BusStatus::ok) status_ = BusStatus::absent;
     return false;
   }
+  // A failed init() may have left a half-read (possibly huge) mode behind: never size
+  // buffers from it.
+  if (!ready_) return fail(BusStatus::protocol, "begin_frame without a successful init()");
   status_ = BusStatus::ok;
   error_.clear();
   if (info.width != width() || info.height != height() || info.format != format()) {

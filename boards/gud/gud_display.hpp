@@ -9,6 +9,11 @@
 // STATUS_ON_SET flag every SET request is followed by GET_STATUS polling.
 // A frame is self-contained, so a failed one never corrupts the next; after
 // a disconnect, init() reopens the device.
+// Resource limits: the device chooses the mode, so a hostile or broken one
+// could ask the host to buffer up to 16384 x 16384 x 4 bytes. init() refuses
+// a mode beyond GudConfig's max_width / max_height / max_frame_bytes before
+// anything is allocated for it (and before the device is told to commit it),
+// and begin_frame() refuses to run unless init() succeeded.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -26,6 +31,10 @@ struct GudConfig {
   bool prefer_xrgb8888 = false;
   unsigned timeout_ms = 1000;
   unsigned busy_polls = 50;  // GET_STATUS retries while the device says busy
+  // Largest mode the host accepts: each side, and one frame's bytes in the chosen
+  // format (the strip buffer is at most one frame). 64 MiB fits 4K XRGB8888.
+  uint32_t max_width = 8192, max_height = 8192;
+  uint64_t max_frame_bytes = uint64_t{64} << 20;
 };
 
 struct GudCounts {
@@ -56,6 +65,7 @@ class GudDisplay final : public display::Panel {
   bool set(uint8_t req, uint16_t value, const uint8_t* data, uint16_t len, const char* what);
   bool poll_status(const char* what);
   bool send_strip();
+  std::string check_mode_limits() const;
 
   UsbOpener& opener_;
   GudConfig cfg_;
@@ -72,6 +82,7 @@ class GudDisplay final : public display::Panel {
   uint32_t strip_rows_ = 0, strip_y0_ = 0, rows_in_strip_ = 0;
   std::vector<uint8_t> strip_;
   bool in_frame_ = false;
+  bool ready_ = false;  // init() succeeded: mode_ and gud_format_ are checked
 };
 
 }  // namespace fixel::boards

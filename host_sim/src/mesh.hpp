@@ -17,6 +17,9 @@ namespace fixel::host {
 inline constexpr long kMaxMeshVertices = 65535;      // the core's 16-bit indices
 inline constexpr long kMaxMeshTriangles = 1L << 20;  // per mesh
 inline constexpr long kMaxObjBytes = 64L << 20;  // OBJ files larger than this are refused unread
+// Corners of one OBJ face: tinyobjloader's triangulation takes time quadratic in them
+// (16k corners: 0.65 s; the 1M a 2 MB file can hold: most of an hour).
+inline constexpr long kMaxFaceCorners = 1024;
 
 struct Mesh {
   std::vector<Vec3d> positions;

@@ -75,7 +75,8 @@ void validate_obj(const std::string& path) {
       std::string tok;
       int corners = 0;
       while (ls >> tok) {
-        ++corners;
+        if (++corners > kMaxFaceCorners)
+          fail("a face with more than " + std::to_string(kMaxFaceCorners) + " vertices");
         std::string part[3];
         int p = 0;
         for (char c : tok) {

@@ -11,6 +11,7 @@
 
 #include "fixel_catch.hpp"
 #include "fuzz_target.hpp"
+#include "seeds/seeds.hpp"
 
 namespace fixel::fuzz {
 
@@ -88,5 +89,22 @@ TEST_CASE("every fuzz target has a replay case and a seed corpus", "[fuzz]") {
   for (const auto& n : registered) {
     INFO("target " << n);
     CHECK(!inputs_in(kFuzzDir / "corpus" / n).empty());
+  }
+}
+
+TEST_CASE("committed binary seeds are what the generators write", "[fuzz]") {
+  // A target whose read order changed must get regenerated seeds (fuzz-seeds target), or
+  // its seeds would silently script something else.
+  for (const auto& [target, seeds] : fixel::fuzz::generated_seeds()) {
+    REQUIRE(!seeds.empty());
+    for (const auto& [name, bytes] : seeds) {
+      const fs::path f = kFuzzDir / "corpus" / target / name;
+      INFO(f.string() << " (rerun: cmake --build <build> --target fuzz-seeds)");
+      std::ifstream in(f, std::ios::binary);
+      REQUIRE(in);
+      const std::vector<std::uint8_t> committed((std::istreambuf_iterator<char>(in)),
+                                                std::istreambuf_iterator<char>());
+      CHECK(committed == bytes);
+    }
   }
 }

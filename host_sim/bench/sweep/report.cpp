@@ -6,9 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace fixel::bench {
 namespace {
@@ -89,6 +92,67 @@ void sweep_tables(std::ostream& o, const json& ir, const json& ns, const std::st
   }
 }
 
+
+// The Cortex-M table from the firmware bench harness's lines (tests/qemu, case bench), as
+// run-benchmarks.sh collects them into qemu-icount.txt:
+//   PASS bench: <label> S1 240x240: flat <n> instr/frame = <x> instr/covered px (<px> px, ...); ...
+//   ... lighting <y> instr/evaluation (fixel::shade)
+void qemu_section(std::ostream& o, const fs::path& file) {
+  std::ifstream q(file);
+  struct Col {
+    std::string label;
+    std::map<std::string, std::pair<std::string, std::string>> mode;  // per px, per frame
+    std::string lighting;
+    std::string covered;
+  };
+  std::vector<Col> cols;
+  std::string line;
+  const std::string head = "PASS bench: ";
+  while (q && std::getline(q, line)) {
+    if (line.rfind(head, 0) != 0) continue;
+    Col c;
+    c.label = line.substr(head.size(), line.find(' ', head.size()) - head.size());
+    for (const char* md : {"flat", "gouraud", "phong"}) {
+      const size_t at = line.find(std::string(" ") + md + " ");
+      if (at == std::string::npos) continue;
+      double frame = 0, per_px = 0, px = 0;
+      if (std::sscanf(line.c_str() + at + 1 + std::strlen(md), " %lf instr/frame = %lf instr/covered px (%lf px", &frame,
+                      &per_px, &px) != 3)
+        continue;
+      c.mode[md] = {num(per_px), big(frame)};
+      c.covered = big(px);
+    }
+    const size_t at = line.find(" lighting ");
+    double per_eval = 0;
+    if (at != std::string::npos && std::sscanf(line.c_str() + at, " lighting %lf instr/evaluation", &per_eval) == 1)
+      c.lighting = num(per_eval);
+    if (!c.mode.empty()) cols.push_back(c);
+  }
+  if (cols.empty()) {
+    o << "\n### Cortex-M\n\nInstruction counts on Cortex-M0/M3/M4 (QEMU `-icount shift=0`, mps2-an385/an386) are in\n"
+         "firmware/README.md; `run-benchmarks.sh BUILD_DIR QEMU_BUILD_DIR` collects them into this file.\n";
+    return;
+  }
+  o << "\n### Cortex-M (QEMU `-icount shift=0`, firmware bench harness on mps2-an385 / an386)\n\n"
+       "S1 at 240 x 240 RGB565, whole frame: instructions per covered pixel (per frame in brackets);\n"
+       "each frame's hash and pixel count equal the host's (tests/qemu, case bench). M0 code\n"
+       "runs on the AN385's Cortex-M3 model: QEMU counts instructions, not cycles.\n\n| mode |";
+  for (const auto& c : cols) o << " " << c.label << " |";
+  o << "\n| --- |";
+  for (size_t i = 0; i < cols.size(); ++i) o << " ---: |";
+  o << "\n";
+  for (const char* md : {"flat", "gouraud", "phong"}) {
+    o << "| " << md << " |";
+    for (const auto& c : cols) {
+      const auto it = c.mode.find(md);
+      o << " " << (it == c.mode.end() ? std::string("-") : it->second.first + " (" + it->second.second + ")") << " |";
+    }
+    o << "\n";
+  }
+  o << "| one fixel::shade() call |";
+  for (const auto& c : cols) o << " " << (c.lighting.empty() ? std::string("-") : c.lighting) << " |";
+  o << "\n\nCovered pixels: " << cols.front().covered << ".\n";
+}
 }  // namespace
 
 void write_report(const std::string& results, const std::string& out, const std::string& command,
@@ -142,16 +206,7 @@ void write_report(const std::string& results, const std::string& out, const std:
     }
   }
 
-  std::ifstream q(dir / "qemu-icount.txt");
-  if (q) {
-    o << "\n### Cortex-M (QEMU -icount shift=0, mps2-an385/an386; firmware/README.md)\n\n```\n";
-    std::string line;
-    while (std::getline(q, line)) o << line << "\n";
-    o << "```\n";
-  } else {
-    o << "\n### Cortex-M\n\nInstruction counts on Cortex-M0/M3/M4 (QEMU `-icount shift=0`, mps2-an385/an386) are in\n"
-         "firmware/README.md; `run-benchmarks.sh BUILD_DIR QEMU_BUILD_DIR` collects them into this file.\n";
-  }
+  qemu_section(o, dir / "qemu-icount.txt");
   std::ofstream f(out);
   if (!f) throw std::runtime_error("cannot write " + out);
   f << o.str();

@@ -5,7 +5,8 @@
 // the input.
 // Oracles: decode(encode(x)) round-trips and decode() never reads past n; an accepted
 // descriptor passes check_descriptor(); an initialised display has a size within the
-// descriptor's maxima and a format fixel renders; during a frame every SET_BUFFER rectangle
+// descriptor's maxima and GudConfig's limits (taken from the input) and a format fixel
+// renders; a frame after a failed init() is refused; during a frame every SET_BUFFER rectangle
 // lies inside the mode, fits max_buffer_size, and is followed by a bulk OUT of exactly its
 // announced length.
 #include <cstring>
@@ -130,10 +131,24 @@ FIXEL_FUZZ_TARGET(gud_descriptor) {
   boards::GudConfig cfg;
   cfg.prefer_xrgb8888 = dev.in.flag();
   cfg.busy_polls = dev.in.u8() % 4;
+  // Host limits from the input, at most 1 MiB per frame, so that every accepted mode can
+  // be sent whole and the limit checks themselves are exercised (at 0, every mode fails).
+  cfg.max_frame_bytes = dev.in.u32() % ((1u << 20) + 1);
+  cfg.max_width = dev.in.u16();
+  cfg.max_height = dev.in.u16();
   boards::GudDisplay gud_display(opener, cfg);
   for (int attempt = 0; attempt < 2; ++attempt) {  // the second one is a reconnect
     dev.have_desc = false;
-    if (gud_display.init() != display::BusStatus::ok) continue;
+    if (gud_display.init() != display::BusStatus::ok) {
+      // Whatever mode was half-read, no frame may start (nor size a buffer) from it.
+      FrameInfo info;
+      info.width = gud_display.width();
+      info.height = gud_display.height();
+      info.format = gud_display.format();
+      info.stride = line_bytes(info.format, info.width);
+      FUZZ_CHECK(!gud_display.begin_frame(info), "a frame began after a failed init()");
+      continue;
+    }
     FUZZ_CHECK(dev.have_desc && gud::check_descriptor(gud_display.descriptor()).empty(),
                "initialised with a descriptor check_descriptor() refuses");
     const uint16_t w = gud_display.width(), h = gud_display.height();
@@ -141,9 +156,9 @@ FIXEL_FUZZ_TARGET(gud_descriptor) {
                "mode outside the descriptor's size limits");
     FUZZ_CHECK(gud_display.format() == PixelFormat::rgb565_le || gud_display.format() == PixelFormat::xrgb8888,
                "a format fixel does not render");
-    // Sending a frame of a device-chosen size allocates a strip of up to max_buffer_size
-    // (or the whole frame); keep the fuzzer's own line buffer small.
-    if (uint32_t{w} * h > 512u * 512u) continue;
+    FUZZ_CHECK(w <= cfg.max_width && h <= cfg.max_height &&
+                   uint64_t{w} * h * (gud_display.format() == PixelFormat::xrgb8888 ? 4u : 2u) <= cfg.max_frame_bytes,
+               "initialised with a mode beyond GudConfig's limits");
     dev.mode_w = w;
     dev.mode_h = h;
     const uint8_t dirty = dev.in.u8();
