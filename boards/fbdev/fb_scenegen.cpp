@@ -12,11 +12,11 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "emit.hpp"
 #include "src/core_scene.hpp"
+#include "src/output_files.hpp"
 #include "src/renderers.hpp"
 
 int main(int argc, char** argv) {
@@ -59,14 +59,11 @@ int main(int argc, char** argv) {
         *cs, name,
         std::filesystem::path(scene).filename().string() + " at " + std::to_string(width) + "x" +
             std::to_string(height) + " " + format);
-    std::filesystem::create_directories(std::filesystem::path(out).parent_path());
-    const std::string tmp = out + ".tmp";
-    {
-      std::ofstream f(tmp, std::ios::binary);
-      f << text;
-      if (!f) throw std::runtime_error("cannot write " + tmp);
-    }
-    std::filesystem::rename(tmp, out);
+    const std::string dir = std::filesystem::path(out).parent_path().string();
+    if (!dir.empty()) fixel::host::make_dirs(dir);
+    fixel::host::OutputFiles files;  // all or nothing: no half-written header is left behind
+    files.write_text(out, text);
+    files.commit();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fixel-fbdev-scenegen: %s: %s\n", scene.c_str(), e.what());
     return 1;

@@ -31,4 +31,18 @@ void report_stats(const char* name, const fixel::RenderStats& s, bool ok) {
   kv("ok", ok ? 1u : 0u);
   fw::semihost::write("\n");
 }
+int render_and_report(const fixel::Scene& scene, const fixel::RendererLimits& limits,
+                      const fixel::RenderTarget& target, fixel::LineSink& sink, void* arena,
+                      size_t arena_bytes, const char* name) {
+  fixel::Renderer renderer(limits, arena, arena_bytes);
+  if (!renderer.ok()) {
+    fw::semihost::write("FIXEL arena too small\n");
+    return 11;
+  }
+  fixel::RenderStats stats;
+  const bool ok = renderer.render(scene, target, sink, &stats);
+  report_stats(name, stats, ok);
+  return ok ? 0 : 12;
+}
+
 }  // namespace fw

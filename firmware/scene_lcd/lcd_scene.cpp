@@ -25,15 +25,9 @@ int main() {
   pl110_init(g_frame);
   fixel::FramebufferSink fb(reinterpret_cast<uint8_t*>(g_frame), kLcdWidth, kLcdHeight, S::kFormat, kLcdWidth * 2);
   const auto limits = fw::scene_limits(S::kWidth, S::kHeight, S::kFormat, S::kObjectCount, S::kVertexCount, S::kTriangleCount, kMaxActive);
-  fixel::Renderer renderer(limits, g_arena, sizeof g_arena);
-  if (!renderer.ok()) {
-    fw::semihost::write("FIXEL arena too small\n");
-    return 11;
-  }
-  fixel::RenderStats stats;
-  const bool ok = renderer.render(S::kScene, fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither), fb, &stats);
-  fw::report_stats("lcd", stats, ok);
-  if (!ok) return 12;
+  const int rc = fw::render_and_report(S::kScene, limits, fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither),
+                                       fb, g_arena, sizeof g_arena, "lcd");
+  if (rc != 0) return rc;
   fw::report_memory();
   fw::frame_done_and_idle();
 }

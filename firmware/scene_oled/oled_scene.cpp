@@ -59,15 +59,9 @@ int main() {
   fixel::display::Ssd0323Panel panel(bus);
   if (panel.init() != fixel::display::BusStatus::ok) return 10;
   const auto limits = fw::scene_limits(S::kWidth, S::kHeight, S::kFormat, S::kObjectCount, S::kVertexCount, S::kTriangleCount, kMaxActive);
-  fixel::Renderer renderer(limits, g_arena, sizeof g_arena);
-  if (!renderer.ok()) {
-    fw::semihost::write("FIXEL arena too small\n");
-    return 11;
-  }
-  fixel::RenderStats stats;
-  const bool ok = renderer.render(S::kScene, fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither), panel, &stats);
-  fw::report_stats("oled", stats, ok);
-  if (!ok) return 12;
+  const int rc = fw::render_and_report(S::kScene, limits, fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither),
+                                       panel, g_arena, sizeof g_arena, "oled");
+  if (rc != 0) return rc;
   fw::report_memory();
   fw::frame_done_and_idle();
 }
