@@ -344,14 +344,18 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
   const FastLight& lt = fs.light[0];
   const SpecTable& spec = *fs.spec;
   int64_t dl = dot_q30(run.u0, lt.l);
-  const int64_t ddl = dot_q30(run.du, lt.l);
   int64_t dx = dot_q30(run.u0, kBlinn ? lt.h : fs.v);  // N.H (Blinn) or N.V (Phong)
-  const int64_t ddx = dot_q30(run.du, kBlinn ? lt.h : fs.v);
   int64_t uu = wrap_dot(run.u0, run.u0);
-  const int64_t udu = wrap_dot(run.u0, run.du);
-  const int64_t dudu = wrap_dot(run.du, run.du);
-  int64_t d1 = wrap_add(wrap_add(udu, udu), dudu);
-  const int64_t d2 = wrap_add(dudu, dudu);
+  // The differences only when there is a second pixel (slivers give many one-pixel spans).
+  int64_t ddl = 0, ddx = 0, d1 = 0, d2 = 0;
+  if (x1 - x0 > 1) {
+    ddl = dot_q30(run.du, lt.l);
+    ddx = dot_q30(run.du, kBlinn ? lt.h : fs.v);
+    const int64_t udu = wrap_dot(run.u0, run.du);
+    const int64_t dudu = wrap_dot(run.du, run.du);
+    d1 = wrap_add(wrap_add(udu, udu), dudu);
+    d2 = wrap_add(dudu, dudu);
+  }
   const uint32_t b0 = fs.base[0], b1 = fs.base[1], b2 = fs.base[2];
   for (int32_t x = x0;;) {
     const ScaleFactor r = rsqrt60(static_cast<uint64_t>(uu < 0 ? 0 : uu));
