@@ -16,7 +16,6 @@
 
 #include "emit.hpp"
 #include "src/core_scene.hpp"
-#include "src/output_files.hpp"
 #include "src/renderers.hpp"
 
 int main(int argc, char** argv) {
@@ -59,11 +58,7 @@ int main(int argc, char** argv) {
         *cs, name,
         std::filesystem::path(scene).filename().string() + " at " + std::to_string(width) + "x" +
             std::to_string(height) + " " + format);
-    const std::string dir = std::filesystem::path(out).parent_path().string();
-    if (!dir.empty()) fixel::host::make_dirs(dir);
-    fixel::host::OutputFiles files;  // all or nothing: no half-written header is left behind
-    files.write_text(out, text);
-    files.commit();
+    fixel::scenegen::write_generated(out, text);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fixel-fbdev-scenegen: %s: %s\n", scene.c_str(), e.what());
     return 1;

@@ -118,20 +118,6 @@ struct WriterAny {
   }
 };
 
-// Interpolation weights of the three vertices at pixel x (perspective: E_k z_k; affine: E_k),
-// and their per-pixel slopes. Values < 2^61 (E_k <= area2 < 2^33, z < 2^28 + 1).
-inline void weights(const ActiveTriangle& a, bool affine, int32_t x, int64_t w[3],
-                    int64_t dw[3]) noexcept {
-  int64_t e[3];
-  int32_t de[3];
-  edge_values(a, x, e);
-  edge_steps(a, de);
-  for (int k = 0; k < 3; ++k) {
-    w[k] = affine ? e[k] : e[k] * a.z[k];
-    dw[k] = affine ? de[k] : int64_t{de[k]} * a.z[k];
-  }
-}
-
 // Gouraud colour along a span, in 32-bit arithmetic with one division per evaluation (no
 // 64-bit division or multiply by the colours: __aeabi calls on Cortex-M). The weights are
 // w_k = (E_k >> es) (z_k >> zs) with E_k <= area2 < 2^(es + 15) and z_k < 2^(zs + 15) at

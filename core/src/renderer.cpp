@@ -518,10 +518,8 @@ struct RowShader {
     const int32_t w = f.vp.width;
     int32_t* d = f.depth;
     uint8_t* win = f.winner;
-    for (int32_t x = cx0; x < cx1; ++x) {
-      d[x] = 0;
-      win[x] = kNoWinner;
-    }
+    // d[x] is read only once win[x] names a winner, which also wrote it.
+    for (int32_t x = cx0; x < cx1; ++x) win[x] = kNoWinner;
     for (int i = b; i < e; ++i) {
       const uint8_t slot = f.xorder[i];
       const ActiveTriangle& a = f.act[slot];

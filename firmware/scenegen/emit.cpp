@@ -3,7 +3,10 @@
 
 #include <map>
 #include <sstream>
+#include <filesystem>
 #include <stdexcept>
+
+#include "src/output_files.hpp"
 
 namespace fixel::scenegen {
 namespace {
@@ -180,6 +183,14 @@ std::string emit_scene_header(const host::CoreScene& cs, const std::string& id, 
     << "  return m == fixel::Shading::flat ? kScene_flat : m == fixel::Shading::gouraud ? kScene_gouraud : kScene_phong;\n}\n";
   o << "\n}  // namespace fw::scenes::" << id << "\n";
   return o.str();
+}
+
+void write_generated(const std::string& out, const std::string& text) {
+  const std::string dir = std::filesystem::path(out).parent_path().string();
+  if (!dir.empty()) host::make_dirs(dir);
+  host::OutputFiles files;  // no half-written header is left behind
+  files.write_text(out, text);
+  files.commit();
 }
 
 }  // namespace fixel::scenegen

@@ -17,4 +17,7 @@ namespace fixel::scenegen {
 // The whole header for scene `id` (a C++ identifier).
 std::string emit_scene_header(const host::CoreScene& cs, const std::string& id, const std::string& source_name);
 
+// Writes a generated header to `out` (creating its directory), all or nothing.
+void write_generated(const std::string& out, const std::string& text);
+
 }  // namespace fixel::scenegen

@@ -10,7 +10,6 @@
 
 #include "emit.hpp"
 #include "src/core_scene.hpp"
-#include "src/output_files.hpp"
 #include "src/renderers.hpp"
 
 int main(int argc, char** argv) {
@@ -34,11 +33,7 @@ int main(int argc, char** argv) {
     const auto cs = fixel::host::make_core_scene(ls, ls.scene.format);
     const std::string text =
         fixel::scenegen::emit_scene_header(*cs, name, std::filesystem::path(scene).filename().string());
-    const std::string dir = std::filesystem::path(out).parent_path().string();
-    if (!dir.empty()) fixel::host::make_dirs(dir);
-    fixel::host::OutputFiles files;  // all or nothing: no half-written header is left behind
-    files.write_text(out, text);
-    files.commit();
+    fixel::scenegen::write_generated(out, text);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fixel-scenegen: %s: %s\n", scene.c_str(), e.what());
     return 1;

@@ -20,13 +20,7 @@ using namespace fixel::boards;
 using fixel::testing::AllocProbe;
 
 namespace {
-struct Rig {
-  GudSim sim;
-  fixel::testing::GudSimPort port;
-  fixel::testing::SimOpener opener;
-  GudDisplay display;
-  explicit Rig(GudSimConfig c = {}, GudConfig g = {}) : sim(std::move(c)), port(sim), opener(port), display(opener, g) {}
-};
+using Rig = fixel::testing::GudRig;
 
 // Much less than any frame the limits refuse, much more than bring-up needs.
 constexpr size_t kSmall = 1u << 20;

@@ -21,13 +21,7 @@ using fixel::testing::push_frame;
 using fixel::testing::TestFrame;
 
 namespace {
-struct Rig {
-  GudSim sim;
-  fixel::testing::GudSimPort port;
-  fixel::testing::SimOpener opener;
-  GudDisplay display;
-  explicit Rig(GudSimConfig c = {}, GudConfig g = {}) : sim(std::move(c)), port(sim), opener(port), display(opener, g) {}
-};
+using Rig = fixel::testing::GudRig;
 size_t frame_mismatches(const GudSim& sim, const TestFrame& t) {
   const unsigned bpp = bits_per_pixel(t.format) / 8;
   size_t bad = 0;

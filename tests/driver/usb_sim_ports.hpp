@@ -6,6 +6,7 @@
 
 #include "devsim/ft232h_sim.hpp"
 #include "devsim/gud_sim.hpp"
+#include "gud/gud_display.hpp"
 #include "usb/fault_port.hpp"
 #include "usb/usb_port.hpp"
 
@@ -80,6 +81,16 @@ class SimOpener final : public boards::UsbOpener {
     boards::FaultPort fault;
   };
   boards::UsbPort& inner_;
+};
+
+// A GUD display on the request-level device simulator (the GUD tests' common rig).
+struct GudRig {
+  devsim::GudSim sim;
+  GudSimPort port;
+  SimOpener opener;
+  boards::GudDisplay display;
+  explicit GudRig(devsim::GudSimConfig c = {}, boards::GudConfig g = {})
+      : sim(std::move(c)), port(sim), opener(port), display(opener, g) {}
 };
 
 }  // namespace fixel::testing

@@ -326,7 +326,7 @@ struct Fixed {
 // Mixed-format product: a * b rounded half up into format R, saturated.
 template <typename R, typename SA, int FA, typename SB, int FB>
 constexpr R mul(Fixed<SA, FA> a, Fixed<SB, FB> b) noexcept {
-  int64_t p;
+  int64_t p = 0;  // C++17 constexpr: no uninitialised locals
   if constexpr (sizeof(SA) <= 2 && sizeof(SB) <= 2) {
     p = static_cast<int64_t>(static_cast<int32_t>(a.raw) * static_cast<int32_t>(b.raw));
   } else if constexpr (std::is_unsigned<SA>::value && std::is_unsigned<SB>::value) {
