@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/board_desc.hpp"
+#include "cli_support.hpp"
 #include "fixel_catch.hpp"
 #include "src/cli_app.hpp"
 
@@ -16,31 +17,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int rc;
-  std::string out, err;
-};
+using Run = fixel::testing::CliRun;
 
-Run cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "fixel-sim");
-  std::ostringstream out, err;
-  const int rc = fixel::host::run_cli(args, out, err);
-  return {rc, out.str(), err.str()};
-}
+Run cli(std::vector<std::string> args) { return fixel::testing::run_fixel_sim(std::move(args)); }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("fixel-simpanel-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return fixel::testing::fresh_dir("fixel-simpanel", name); }
 
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+int lines(const std::string& s) { return fixel::testing::count_lines(s); }
 
 const std::string kS1 = std::string(FIXEL_SOURCE_DIR) + "/host_sim/scenes/s1-sphere.json";
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_support.hpp"
 #include "fixel_catch.hpp"
 #include "src/cli_app.hpp"
 
@@ -19,35 +20,17 @@ namespace {
 const fs::path kSource = FIXEL_SOURCE_DIR;
 const fs::path kBad = kSource / "tests" / "data" / "bad_scenes";
 
-struct Run {
-  int rc;
-  std::string out, err;
-};
+using Run = fixel::testing::CliRun;
 
-Run cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "fixel-sim");
-  std::ostringstream out, err;
-  const int rc = run_cli(args, out, err);
-  return {rc, out.str(), err.str()};
-}
+Run cli(std::vector<std::string> args) { return fixel::testing::run_fixel_sim(std::move(args)); }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("fixel-hostsim-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return fixel::testing::fresh_dir("fixel-hostsim", name); }
 
 bool empty_dir(const fs::path& d) {
   return !fs::exists(d) || fs::is_empty(d);
 }
 
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+int lines(const std::string& s) { return fixel::testing::count_lines(s); }
 
 }  // namespace
 
