@@ -38,8 +38,10 @@ void row_range(const ScreenTriangle& t, int32_t* y_begin, int32_t* y_end) noexce
     if (t.v[i].y_q4 > hi) hi = t.v[i].y_q4;
   }
   // Row y is sampled at 16y + 8: first row with 16y + 8 >= lo, last with 16y + 8 <= hi.
-  *y_begin = static_cast<int32_t>(ceil_div(int64_t{lo} - 8, 16));
-  *y_end = static_cast<int32_t>(floor_div(int64_t{hi} - 8, 16) + 1);
+  // ceil((lo - 8) / 16) and floor((hi - 8) / 16) as arithmetic shifts (|y| < 2^15, so
+  // nothing overflows; GCC and Clang shift signed values arithmetically).
+  *y_begin = (lo + 7) >> 4;
+  *y_end = ((hi - 8) >> 4) + 1;
 }
 
 }  // namespace fixel

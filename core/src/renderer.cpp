@@ -8,7 +8,6 @@
 namespace fixel {
 namespace {
 
-constexpr uint16_t kEnd = 0xFFFF;
 constexpr int16_t kNeedsClip = INT16_MIN;
 constexpr uint32_t kMaxTotalTriangles = 65534;
 
@@ -24,10 +23,18 @@ struct ObjectFrame {
 };
 
 struct Layout {
-  size_t objects, cache, links, heads, depth, winner, band, active, xorder, total;
+  size_t objects, cache, rows, pending, depth, winner, band, active, xorder, total;
 };
 
 size_t align8(size_t v) noexcept { return (v + 7u) & ~size_t{7}; }
+
+// Entries of the pending list: max_pending (0: max_triangles), at least max_active (shorter
+// lists only cost passes), at most max_triangles.
+uint32_t pending_capacity(const RendererLimits& l) noexcept {
+  uint32_t p = l.max_pending == 0 ? l.max_triangles : l.max_pending;
+  if (p < l.max_active) p = l.max_active;
+  return p < l.max_triangles ? p : l.max_triangles;
+}
 
 Layout layout_for(const RendererLimits& l) noexcept {
   Layout o{};
@@ -39,8 +46,8 @@ Layout layout_for(const RendererLimits& l) noexcept {
   };
   o.objects = take(sizeof(ObjectFrame) * l.max_objects);
   o.cache = take((l.compact_cache ? sizeof(int16_t) : sizeof(CachedVertex)) * l.max_vertices);
-  o.links = take(sizeof(uint16_t) * l.max_triangles);
-  o.heads = take(sizeof(uint16_t) * l.max_height);
+  o.rows = take(sizeof(uint16_t) * l.max_height);
+  o.pending = take(sizeof(uint16_t) * pending_capacity(l));
   o.depth = take(sizeof(int32_t) * l.max_width);
   o.winner = take(sizeof(uint8_t) * l.max_width);
   o.band = take(size_t{l.max_band_lines} * l.max_width * l.max_bytes_per_pixel);
@@ -56,11 +63,15 @@ struct Frame {
   RenderTarget tgt;
   Viewport vp;
   RenderStats* st;
+  RenderStats uncounted;  // where the repeated scans of the triangle list count
   ObjectFrame* obj;
   CachedVertex* cache;   // xy cache (default)
   int16_t* cache_y;      // compact cache: y only (RendererLimits::compact_cache)
-  uint16_t* link;
-  uint16_t* head;
+  uint16_t* row_end;     // per row of the band: one past its last pending entry
+  uint16_t* pending;     // the band's triangles (global index), by first row
+  uint32_t max_pending;
+  int32_t band_begin, band_end;  // rows [band_begin, band_end) are collected
+  uint32_t row_more;             // > 0: row band_begin has more triangles than these
   int32_t* depth;
   uint8_t* winner;
   uint8_t* band;
@@ -137,8 +148,8 @@ bool pieces_on_screen(const Viewport& vp, const TrianglePiece* p, int n, int32_t
 // A triangle with a vertex outside near/far/guard band: clipped to find its first row (or
 // that it is culled). Not inlined, so its clip buffers stay off the common path's stack.
 __attribute__((noinline)) bool bucket_clipped(Frame& f, const SceneObject& so, const ObjectFrame& of,
-                                              const MeshTriangle& tri, int32_t* first_row) {
-  RenderStats& st = *f.st;
+                                              const MeshTriangle& tri, RenderStats& st,
+                                              int32_t* first_row) {
   Vec3<Q16_16> eye[3];
   TrianglePiece pieces[kMaxPieces];
   int n = 0;
@@ -154,10 +165,11 @@ __attribute__((noinline)) bool bucket_clipped(Frame& f, const SceneObject& so, c
   return true;
 }
 
-void bucket_object(Frame& f, uint16_t o) {
+// Every vertex of object o transformed and projected once into the screen cache.
+void project_object(Frame& f, uint16_t o) {
   const SceneObject& so = f.scene->objects[o];
   const Mesh& mesh = *so.mesh;
-  ObjectFrame& of = f.obj[o];
+  const ObjectFrame& of = f.obj[o];
   const bool compact = f.cache_y != nullptr;
   CachedVertex* cache = compact ? nullptr : f.cache + of.vbase;
   int16_t* cache_y = compact ? f.cache_y + of.vbase : nullptr;
@@ -173,17 +185,25 @@ void bucket_object(Frame& f, uint16_t o) {
                     : CachedVertex{kNeedsClip, 0};
     }
   }
-  RenderStats& st = *f.st;
-  for (uint32_t t = 0; t < mesh.triangle_count; ++t) {
-    const MeshTriangle& tri = mesh.triangles[t];
-    ++st.triangles_in;
-    if (!indices_ok(mesh, tri)) {
-      ++st.bad_index;
-      continue;
-    }
-    int32_t first_row = 0;
-    if (compact && cache_y[tri.v[0]] != kNeedsClip && cache_y[tri.v[1]] != kNeedsClip &&
-        cache_y[tri.v[2]] != kNeedsClip) {
+}
+
+// First row of triangle t of object o, or false when it is culled (or has a bad index). Every
+// scan of the triangle list gives the same answer; only the first (count) updates the stats.
+bool first_row_of(Frame& f, uint16_t o, uint32_t t, bool count, int32_t* first_row) {
+  const SceneObject& so = f.scene->objects[o];
+  const Mesh& mesh = *so.mesh;
+  const ObjectFrame& of = f.obj[o];
+  RenderStats& st = count ? *f.st : f.uncounted;
+  const MeshTriangle& tri = mesh.triangles[t];
+  ++st.triangles_in;
+  if (!indices_ok(mesh, tri)) {
+    ++st.bad_index;
+    return false;
+  }
+  *first_row = 0;
+  if (f.cache_y != nullptr) {
+    const int16_t* cache_y = f.cache_y + of.vbase;
+    if (cache_y[tri.v[0]] != kNeedsClip && cache_y[tri.v[1]] != kNeedsClip && cache_y[tri.v[2]] != kNeedsClip) {
       // Rows only; culling (facing, zero area, x off screen) happens at activation.
       ScreenTriangle rows{};
       for (int k = 0; k < 3; ++k) rows.v[k].y_q4 = cache_y[tri.v[k]];
@@ -191,39 +211,105 @@ void bucket_object(Frame& f, uint16_t o) {
       row_range(rows, &y0, &y1);
       if (y1 <= 0 || y0 >= f.vp.height || y0 >= y1) {
         ++st.triangles_culled;
-        continue;
+        return false;
       }
-      first_row = y0 < 0 ? 0 : y0;
-    } else if (!compact && cache[tri.v[0]].x_q4 != kNeedsClip && cache[tri.v[1]].x_q4 != kNeedsClip &&
-               cache[tri.v[2]].x_q4 != kNeedsClip) {
-      const CachedVertex& c0 = cache[tri.v[0]];
-      const CachedVertex& c1 = cache[tri.v[1]];
-      const CachedVertex& c2 = cache[tri.v[2]];
+      *first_row = y0 < 0 ? 0 : y0;
+      return true;
+    }
+  } else {
+    const CachedVertex* cache = f.cache + of.vbase;
+    const CachedVertex& c0 = cache[tri.v[0]];
+    const CachedVertex& c1 = cache[tri.v[1]];
+    const CachedVertex& c2 = cache[tri.v[2]];
+    if (c0.x_q4 != kNeedsClip && c1.x_q4 != kNeedsClip && c2.x_q4 != kNeedsClip) {
       // Same integers make_pieces would see: the cache holds the snapped projections.
-      const ScreenVertex a{c0.x_q4, c0.y_q4, 0}, b{c1.x_q4, c1.y_q4, 0}, c{c2.x_q4, c2.y_q4, 0};
-      const int64_t area = signed_area2(a, b, c);
+      const int64_t area = int64_t{c1.x_q4 - c0.x_q4} * (c2.y_q4 - c0.y_q4) -
+                           int64_t{c2.x_q4 - c0.x_q4} * (c1.y_q4 - c0.y_q4);
       if (area == 0) {
         ++st.degenerate;
         ++st.triangles_culled;
-        continue;
+        return false;
       }
       if (area > 0 && so.cull_backfaces) {  // front faces have area2 < 0 (y down)
         ++st.triangles_culled;
-        continue;
+        return false;
       }
-      TrianglePiece p;
-      p.s = {{a, b, c}};
-      if (!pieces_on_screen(f.vp, &p, 1, &first_row)) {
+      // pieces_on_screen for one unclipped triangle, with shifts for the divisions by 16.
+      int32_t xlo = c0.x_q4, xhi = c0.x_q4, ylo = c0.y_q4, yhi = c0.y_q4;
+      const CachedVertex* rest[2] = {&c1, &c2};
+      for (const CachedVertex* c : rest) {
+        xlo = c->x_q4 < xlo ? c->x_q4 : xlo;
+        xhi = c->x_q4 > xhi ? c->x_q4 : xhi;
+        ylo = c->y_q4 < ylo ? c->y_q4 : ylo;
+        yhi = c->y_q4 > yhi ? c->y_q4 : yhi;
+      }
+      const int32_t col0 = (xlo + 7) >> 4, col1 = (xhi - 8) >> 4;  // centres inside, as row_range
+      const int32_t row0 = (ylo + 7) >> 4, row_end = ((yhi - 8) >> 4) + 1;
+      if (col0 > col1 || col1 < 0 || col0 >= f.vp.width || row_end <= 0 || row0 >= f.vp.height ||
+          row0 >= row_end) {
         ++st.triangles_culled;
-        continue;
+        return false;
       }
-    } else {
-      if (!bucket_clipped(f, so, of, tri, &first_row)) continue;
+      *first_row = row0 < 0 ? 0 : row0;
+      return true;
     }
-    const uint32_t g = of.tbase + t;
-    f.link[g] = f.head[first_row];
-    f.head[first_row] = static_cast<uint16_t>(g);
   }
+  return bucket_clipped(f, so, of, tri, st, first_row);
+}
+
+// Calls fn(global index, first row) for every triangle that survives culling, in
+// submission order.
+template <class Fn>
+void scan_triangles(Frame& f, bool count, Fn fn) {
+  for (uint16_t o = 0; o < f.scene->object_count; ++o) {
+    const uint32_t n = f.scene->objects[o].mesh->triangle_count;
+    const uint32_t tbase = f.obj[o].tbase;
+    for (uint32_t t = 0; t < n; ++t) {
+      int32_t fr = 0;
+      if (first_row_of(f, o, t, count, &fr)) fn(tbase + t, fr);
+    }
+  }
+}
+
+// Collects the triangles that start in the next band of rows [y0, band_end) into the
+// pending list, sorted by first row (then submission order): a counting scan picks the
+// longest band whose triangles fit max_pending, a second scan places them. The first `skip`
+// triangles of row y0 are already done; when the rest of row y0 alone does not fit, the band
+// is that row and f.row_more says how many of its triangles are done after this part.
+void collect_band(Frame& f, int32_t y0, uint32_t skip) {
+  const int32_t h = f.vp.height;
+  uint16_t* row = f.row_end;  // per row: count, then (after placing) one past its last entry
+  for (int32_t y = y0; y < h; ++y) row[y] = 0;
+  scan_triangles(f, y0 == 0 && skip == 0, [&](uint32_t, int32_t fr) {
+    if (fr >= y0) ++row[fr];
+  });
+  const uint32_t cap = f.max_pending;
+  row[y0] = static_cast<uint16_t>(row[y0] - skip);
+  f.row_more = 0;
+  uint32_t total = 0;
+  int32_t y1 = y0;
+  while (y1 < h && total + row[y1] <= cap) total += row[y1++];
+  if (y1 == y0) {  // the rest of row y0 does not fit: the next cap of them, in order
+    row[y0] = static_cast<uint16_t>(cap);
+    f.row_more = skip + cap;
+    y1 = y0 + 1;
+  }
+  uint32_t at = 0;  // row[y] = where row y's entries start
+  for (int32_t y = y0; y < y1; ++y) {
+    const uint32_t c = row[y];
+    row[y] = static_cast<uint16_t>(at);
+    at += c;
+  }
+  const uint32_t limit = at;
+  uint32_t seen = 0;  // triangles of row y0 met so far
+  scan_triangles(f, false, [&](uint32_t g, int32_t fr) {
+    if (fr < y0 || fr >= y1) return;
+    if (fr == y0 && seen++ < skip) return;
+    // The counts are exact, so only a part of row y0 (then the only row) reaches the limit.
+    if (row[fr] < limit) f.pending[row[fr]++] = static_cast<uint16_t>(g);
+  });
+  f.band_begin = y0;
+  f.band_end = y1;
 }
 
 // ---- activation --------------------------------------------------------------------------
@@ -675,8 +761,9 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   f.obj = reinterpret_cast<ObjectFrame*>(base + lay.objects);
   f.cache = limits_.compact_cache ? nullptr : reinterpret_cast<CachedVertex*>(base + lay.cache);
   f.cache_y = limits_.compact_cache ? reinterpret_cast<int16_t*>(base + lay.cache) : nullptr;
-  f.link = reinterpret_cast<uint16_t*>(base + lay.links);
-  f.head = reinterpret_cast<uint16_t*>(base + lay.heads);
+  f.row_end = reinterpret_cast<uint16_t*>(base + lay.rows);
+  f.pending = reinterpret_cast<uint16_t*>(base + lay.pending);
+  f.max_pending = pending_capacity(limits_);
   f.depth = reinterpret_cast<int32_t*>(base + lay.depth);
   f.winner = base + lay.winner;
   f.band = base + lay.band;
@@ -698,8 +785,8 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
     vbase += so.mesh->vertex_count;
     tbase += so.mesh->triangle_count;
   }
-  for (int32_t y = 0; y < f.vp.height; ++y) f.head[y] = kEnd;
-  for (uint16_t o = 0; o < scene.object_count; ++o) bucket_object(f, o);
+  for (uint16_t o = 0; o < scene.object_count; ++o) project_object(f, o);
+  collect_band(f, 0, 0);
 
   if (!sink.begin_frame(info)) {
     st.sink_aborted = true;
@@ -709,7 +796,13 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   const int32_t band = target.band_lines;
   int32_t band_start = 0;
   for (int32_t y = 0; y < f.vp.height; ++y) {
-    for (uint16_t g = f.head[y]; g != kEnd; g = f.link[g]) activate(f, g, y);
+    if (y == f.band_end) collect_band(f, y, 0);
+    for (;;) {
+      for (uint32_t i = y == f.band_begin ? 0u : f.row_end[y - 1]; i < f.row_end[y]; ++i)
+        activate(f, f.pending[i], y);
+      if (f.row_more == 0) break;
+      collect_band(f, y, f.row_more);  // the next part of this row's triangles
+    }
     if (static_cast<uint32_t>(f.n_act) > st.active_peak) st.active_peak = static_cast<uint32_t>(f.n_act);
     uint8_t* line = f.band + static_cast<size_t>(y - band_start) * f.stride;
     render_row(f, y, line);

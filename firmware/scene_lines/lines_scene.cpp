@@ -68,6 +68,7 @@ int main() {
   // 2 bytes per vertex instead of 4 (culling moves to activation): what lets
   // S1 fit the micro:bit beside the stack; same image and stats.
   limits.compact_cache = true;
+  limits.max_pending = fw::app::kLinesMaxPending;
   fw::semihost::write("FIXEL ARENA need=");
   fw::semihost::write_dec(static_cast<uint32_t>(fixel::Renderer::arena_bytes(limits)));
   fw::semihost::write(" have=");

@@ -19,6 +19,7 @@ RendererLimits s1_limits(const Scene& s) {
   l.max_vertices = s.objects[0].mesh->vertex_count;
   l.max_triangles = s.objects[0].mesh->triangle_count;
   l.max_active = 48;
+  l.max_pending = 640;  // > the 594 triangles S1 draws: one pass over the triangle list
   l.max_objects = 1;
   return l;
 }
@@ -86,5 +87,35 @@ TEST_CASE("compact screen cache: same frame and stats, 2 bytes less per vertex")
     CHECK(a.stats.pixels_covered == b.stats.pixels_covered);
     CHECK(b.stats.pixels_shaded == b.stats.pixels_covered);
     CHECK(a.stats.active_peak == b.stats.active_peak);
+  }
+}
+
+TEST_CASE("a shorter pending list: more passes over the triangles, the same frame and stats") {
+  for (Shading mode : {Shading::gouraud, Shading::phong}) {
+    S1 s1(mode);
+    RenderTarget t;
+    t.format = PixelFormat::rgb565_be;
+    for (bool compact : {false, true}) {
+      RendererLimits lim = s1_limits(s1.scene);
+      lim.compact_cache = compact;
+      lim.max_pending = 0;  // every triangle: one pass
+      const Frame a = render(s1.scene, t, lim);
+      REQUIRE(a.ok);
+      for (uint16_t pending : {uint16_t{1}, uint16_t{48}, uint16_t{100}, uint16_t{640}}) {
+        lim.max_pending = pending;  // 1 is raised to max_active (48)
+        const Frame b = render(s1.scene, t, lim);
+        INFO("compact " << compact << " max_pending " << pending << " ram_bytes " << b.stats.ram_bytes);
+        REQUIRE(b.ok);
+        CHECK(a.pixels == b.pixels);
+        CHECK(b.stats.ram_bytes + 2 * (2208 - (pending < 48 ? 48 : pending)) == a.stats.ram_bytes);
+        CHECK(a.stats.triangles_in == b.stats.triangles_in);
+        CHECK(a.stats.triangles_culled == b.stats.triangles_culled);
+        CHECK(a.stats.triangles_drawn == b.stats.triangles_drawn);
+        CHECK(a.stats.degenerate == b.stats.degenerate);
+        CHECK(b.stats.capacity_dropped == 0);
+        CHECK(a.stats.pixels_covered == b.stats.pixels_covered);
+        CHECK(a.stats.active_peak == b.stats.active_peak);
+      }
+    }
   }
 }

@@ -5,9 +5,11 @@
 // Per frame:
 //  1. vertex pass: every vertex is transformed and projected once into a 4-byte screen
 //     cache (x, y as int16 in Q.4; a sentinel marks "needs clipping");
-//  2. triangle pass: back faces, zero-area and off-screen triangles are culled; the rest
-//     are linked into a bucket list by their first row (one uint16 link per triangle);
-//     triangles with a flagged vertex are clipped (near, far, guard band) first;
+//  2. triangle passes: back faces, zero-area and off-screen triangles are culled; the rest
+//     are sorted by first row into the pending list, a band of rows at a time: a counting
+//     scan of the triangle list picks the longest band whose triangles fit the list, a
+//     second scan places them (so RAM does not grow with the triangle count); triangles
+//     with a flagged vertex are clipped (near, far, guard band) first;
 //  3. per row: triangles whose first row it is are set up into the active list (exact
 //     incremental edge walks, raster_active.hpp; depths and per-vertex colours or normals);
 //     the active entries are kept sorted by span start (insertion sort, the order changes
@@ -21,16 +23,18 @@
 //   sizeof(Renderer)
 //   + max_objects * (ObjectXform + FastShading)        per-object frame state (~470 B)
 //   + 4 * max_vertices (2 with compact_cache)           screen cache
-//   + 2 * max_triangles + 2 * max_height                bucket links and heads
+//   + 2 * max_pending + 2 * max_height                  pending list and its row ends
 //   + 5 * max_width                                     depth line (int32) + winner line (uint8)
 //   + max_band_lines * max_width * max_bytes_per_pixel  the band being filled
 //   + (100 + 1) * max_active                            active list (raster_active.hpp) + x order
 //   + alignment padding (< 8 per array)
 // Stack (not in ram_bytes): the deepest path is the span loop, 2.6 KiB measured on the
 // micro:bit (painted stack); the clipper's buffers are in separate, non-inlined frames.
-// S1 (1106 vertices, 2208 triangles, 240 x 240 RGB565, 1 line, 48 active, 1 object)
-// measures 16376 bytes, 14168 with compact_cache; tests/unit/raster_ram.cpp asserts
-// <= 16384 and <= 14336 from the stats. The peak active count on S1 is 42.
+// S1 (1106 vertices, 2208 triangles, 240 x 240 RGB565, 1 line, 48 active, 640 pending,
+// 1 object) measures 13240 bytes, 11032 with compact_cache; tests/unit/raster_ram.cpp
+// asserts <= 16384 and <= 14336 from the stats. The peak active count on S1 is 42.
+// Nothing grows with the triangle count except through max_pending, which the caller
+// picks: S1 draws 594 triangles, so 640 is one pass (two scans of the triangle list).
 //
 // Shading, per object: flat (one colour per face, from the face normal at the centroid),
 // Gouraud (the model per vertex, colours interpolated) or Phong (normal interpolated,
@@ -67,6 +71,10 @@ struct RendererLimits {
   uint32_t max_vertices = 0;        // sum of vertex_count over the scene's objects
   uint32_t max_triangles = 0;       // sum of triangle_count, at most 65534
   uint16_t max_active = 48;         // triangles overlapping one row, at most 254
+  // Triangles collected per pass over the triangle list (the pending list, 2 bytes each);
+  // 0: max_triangles, one pass. A smaller list costs more passes (each one re-reads every
+  // triangle's screen vertices), never a different image. Raised to max_active if below.
+  uint16_t max_pending = 0;
   uint16_t max_objects = 1;         // objects per scene, at most 255
   // false: 4-byte screen cache (x, y) per vertex; back faces, zero-area and off-screen
   // triangles are culled before bucketing. true: 2 bytes (y only) per vertex; those are

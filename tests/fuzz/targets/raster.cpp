@@ -223,7 +223,11 @@ FIXEL_FUZZ_TARGET(raster) {
   limits.max_vertices = nv * objects;
   limits.max_triangles = nt * objects;
   limits.max_objects = static_cast<uint16_t>(objects);
-  switch (in.u8()) {
+  const uint8_t capacity = in.u8();
+  // Odd: a pending list only max_active long, so the frame takes several passes over the
+  // triangles (the image must not change).
+  if ((capacity & 1) != 0) limits.max_pending = limits.max_active;
+  switch (capacity) {
     case 0xFF: limits.max_vertices /= 2; break;
     case 0xFE: limits.max_triangles /= 2; break;
     case 0xFD: limits.max_objects = 1; break;
