@@ -93,16 +93,9 @@ void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y, int ver
     if (vertex_of_walk != nullptr) vertex_of_walk[i] = order[i];
   }
   // Weight i belongs to walk i, i.e. to vertex order[i] (edge k is opposite vertex k).
-  uint32_t zmax = 1;
-  for (int i = 0; i < 3; ++i) {
-    a.z[i] = s.v[order[i]].z_q28;
-    if (a.z[i] > zmax) zmax = a.z[i];
-  }
-  // E_k <= area2 at covered pixels: E_k z_k < 2^(bits(area2) + bits(zmax)).
+  for (int i = 0; i < 3; ++i) a.z[i] = s.v[order[i]].z_q28;
   const int64_t area = signed_area2(s.v[0], s.v[1], s.v[2]);
   if (area < (int64_t{1} << 31)) a.layout = static_cast<uint8_t>(a.layout | 0x80);
-  const int bits = (64 - __builtin_clzll(static_cast<uint64_t>(area | 1))) + (32 - __builtin_clz(zmax));
-  a.weight_shift = static_cast<uint8_t>(bits > 31 ? bits - 31 : 0);
   int32_t y0 = 0, y1 = 0;
   row_range(s, &y0, &y1);
   a.y_end = static_cast<int16_t>(y1 > 32767 ? 32767 : y1);

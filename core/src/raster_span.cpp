@@ -1,12 +1,13 @@
 // Span loop: spans, depth, and flat / Gouraud / Phong shading of runs (raster_span.hpp).
 #include "fixel/raster_span.hpp"
 
+#include "fixel/recip.hpp"
+
 namespace fixel {
 namespace {
 
 constexpr int64_t abs64(int64_t v) noexcept { return v < 0 ? -v : v; }
 
-int bit_length64(uint64_t v) noexcept { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
 
 inline uint32_t threshold(const SpanContext& c, int32_t x, int32_t y) noexcept {
   return c.dither ? dither_threshold(static_cast<uint32_t>(x), static_cast<uint32_t>(y))
@@ -118,108 +119,75 @@ struct WriterAny {
   }
 };
 
-// Gouraud colour along a span, in 32-bit arithmetic with one division per evaluation (no
-// 64-bit division or multiply by the colours: __aeabi calls on Cortex-M). The weights are
-// w_k = (E_k >> es) (z_k >> zs) with E_k <= area2 < 2^(es + 15) and z_k < 2^(zs + 15) at
-// covered pixels, so each w_k < 2^30 and their sum < 2^32; they are normalised to
-// b_k = w_k / sum in Q0.16 through one reciprocal of the sum's top 16 bits. Precision: E
-// and z keep 15 significant bits, b 16: the colour is within 0.01/255 of the exact
-// perspective-correct value. Colours come out as 8-bit values with 16 fraction bits, within
-// [0, 255 << 16] because the weights are >= 0 at covered pixels.
+// Gouraud colour along a row from the entry's planes (raster_active.hpp): the colour
+// numerators N_c and the denominator D are affine, so the perspective-correct colour at a
+// pixel is N_c / D: D and N_c scaled to 16 bits, one reciprocal, three products. Precision:
+// N_c keeps 16 bits of D's scale, the reciprocal 16: within 0.01/255 of N_c / D. Colours
+// come out as 8-bit values with 16 fraction bits in [0, 255 << 16].
 struct GouraudEval {
-  const ActiveTriangle* a;
-  bool small;        // area2 < 2^31: 32-bit edge values (e32), else 64-bit (e0)
-  uint32_t e32[3];
-  int64_t e0[3];
-  int32_t de[3];
-  int32_t x0;
-  int es;
-  uint32_t zq[3];  // z_k >> zs (1 for affine weights)
+  uint32_t n[4];  // N_r, N_g, N_b, D at x0
+  uint32_t d[4];  // their steps per pixel
 
-  void init(const ActiveTriangle& t, int32_t x, bool affine) noexcept {
-    a = &t;
-    x0 = x;
-    small = small_area(t);
-    edge_steps(t, de);
-    int ab;  // bits of area2 = the sum of the edge functions
-    if (small) {
-      edge_values32(t, x, e32);
-      ab = 32 - __builtin_clz((e32[0] + e32[1] + e32[2]) | 1u);
-    } else {
-      edge_values(t, x, e0);
-      ab = bit_length64(static_cast<uint64_t>(e0[0] + e0[1] + e0[2]));
+  void init(const ActiveTriangle& t, int32_t x0, int32_t y) noexcept {
+    for (int i = 0; i < 4; ++i) {
+      n[i] = plane_at(t.v.gouraud[i], t, x0, y);
+      d[i] = static_cast<uint32_t>(t.v.gouraud[i].dx);
     }
-    es = ab > 15 ? ab - 15 : 0;
-    uint32_t zmax = t.z[0] > t.z[1] ? t.z[0] : t.z[1];
-    if (t.z[2] > zmax) zmax = t.z[2];
-    const int zb = 32 - __builtin_clz(zmax | 1u);
-    const int zs = zb > 15 ? zb - 15 : 0;
-    for (int k = 0; k < 3; ++k) zq[k] = affine ? 1u : t.z[k] >> zs;
   }
 
-  // Weight k at x0 + dx; both paths give the same value (E is exact either way).
-  uint32_t weight(int k, int32_t dx) const noexcept {
-    if (small)
-      return ((e32[k] + static_cast<uint32_t>(de[k]) * static_cast<uint32_t>(dx)) >> es) * zq[k];
-    const int64_t e = e0[k] + int64_t{de[k]} * dx;
-    return (e <= 0 ? 0u : static_cast<uint32_t>(e >> es)) * zq[k];
-  }
-
-  void at(int32_t x, int32_t out[3]) const noexcept {
-    const int32_t dx = x - x0;
-    uint32_t w0 = weight(0, dx), w1 = weight(1, dx), w2 = weight(2, dx);
-    const uint32_t sum = w0 + w1 + w2;
-    const uint16_t(&col)[3][3] = a->v.color;
-    if (sum == 0) {  // cannot happen at a covered pixel; keeps the division defined
-      for (int c = 0; c < 3; ++c) out[c] = int32_t{col[0][c]} * 510;
+  // The colour dx pixels right of x0.
+  void at(int32_t dx, int32_t out[3]) const noexcept {
+    const uint32_t u = static_cast<uint32_t>(dx);
+    const int32_t den = static_cast<int32_t>(n[3] + d[3] * u);
+    if (den <= 0) {  // cannot happen at a covered pixel (D > 0 there); keeps the maths defined
+      out[0] = out[1] = out[2] = 0;
       return;
     }
-    // sum -> s16 in [2^15, 2^16) by a shift t (either way), r = 2^31 / s16 in (2^15, 2^16].
-    const int t = 17 - __builtin_clz(sum);  // bits(sum) - 16
-    uint32_t s16 = sum;
-    if (t > 0) {
-      s16 >>= t;
-      w0 >>= t;
-      w1 >>= t;
-      w2 >>= t;
-    } else if (t < 0) {
-      s16 <<= -t;
-      w0 <<= -t;
-      w1 <<= -t;
-      w2 <<= -t;
+    uint32_t dd = static_cast<uint32_t>(den);
+    const int sh = 16 - __builtin_clz(dd);  // bits(D) - 16
+    dd = sh >= 0 ? dd >> sh : dd << -sh;    // [2^15, 2^16)
+    const uint32_t r = recip31(dd);         // (2^15, 2^16]
+    for (int c = 0; c < 3; ++c) {
+      int32_t num = static_cast<int32_t>(n[c] + d[c] * u);
+      num = num < 0 ? 0 : (num > den ? den : num);  // N_c in [0, D] at covered pixels
+      const uint32_t nn = sh >= 0 ? static_cast<uint32_t>(num) >> sh : static_cast<uint32_t>(num) << -sh;
+      // nn r <= 2^31 (the fraction N / D in Q.31); >> 15 then * 255: 8 bits + 16 fraction bits.
+      const uint32_t v = ((nn * r) >> 15) * 255u;
+      out[c] = static_cast<int32_t>(v > (255u << 16) ? 255u << 16 : v);
     }
-    const uint32_t r = (1u << 31) / s16;
-    const uint32_t b0 = (w0 * r) >> 15, b1 = (w1 * r) >> 15, b2 = (w2 * r) >> 15;  // Q0.16
-    // Q0.16 * UQ1.15 = Q.31 (sum <= 2^31); >> 15 then * 255: the 8-bit value with 16 bits.
-    auto channel = [&](int c) {
-      const uint32_t acc = b0 * col[0][c] + b1 * col[1][c] + b2 * col[2][c];
-      const uint32_t v = ((acc + (1u << 14)) >> 15) * 255u;
-      return static_cast<int32_t>(v > (255u << 16) ? 255u << 16 : v);
-    };
-    out[0] = channel(0);
-    out[1] = channel(1);
-    out[2] = channel(2);
   }
 };
+
+// (e - s) / n rounded toward zero, approximately and without a division (n <= 16): the
+// linear steps between two exact colours. |e - s| <= 255 << 16, so the product fits 32 bits.
+constexpr uint32_t kRcp16[17] = {0, 65536, 32768, 21845, 16384, 13107, 10922, 9362, 8192,
+                                 7281, 6553, 5957, 5461, 5041, 4681, 4369, 4096};
+static_assert(kGouraudSegment == 16, "kRcp16 covers segments of up to 16 steps");
+inline int32_t step_toward_zero(int32_t s, int32_t e, int32_t n) noexcept {
+  const int32_t diff = e - s;
+  const uint32_t m = diff < 0 ? 0u - static_cast<uint32_t>(diff) : static_cast<uint32_t>(diff);
+  const int32_t q = static_cast<int32_t>(((m >> 8) * kRcp16[n]) >> 8);  // <= |diff| / n
+  return diff < 0 ? -q : q;
+}
 
 // Exact (perspective-correct) at the ends of segments of at most kGouraudSegment pixels
 // and at the span's last pixel, linear between; the steps are truncated toward zero, so
 // every value stays between two exact ones and no clamping is needed.
 template <class W>
-void shade_gouraud(const SpanContext& c, const ActiveTriangle& a, int32_t x0, int32_t x1,
+void shade_gouraud(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t x1,
                    const W& out) noexcept {
   GouraudEval g;
-  g.init(a, x0, c.affine);
+  g.init(a, x0, y);
   int32_t cs[3], ce[3];
-  g.at(x0, cs);
+  g.at(0, cs);
   for (int32_t s = x0; s < x1;) {
     const bool last = x1 - s <= kGouraudSegment;
     const int32_t e = last ? x1 - 1 : s + kGouraudSegment;  // the next exact value's pixel
     const int32_t n = e - s;                                // steps to it
     int32_t step[3] = {0, 0, 0};
     if (n > 0) {
-      g.at(e, ce);
-      for (int k = 0; k < 3; ++k) step[k] = (ce[k] - cs[k]) / n;
+      g.at(e - x0, ce);
+      for (int k = 0; k < 3; ++k) step[k] = step_toward_zero(cs[k], ce[k], n);
     } else {
       for (int k = 0; k < 3; ++k) ce[k] = cs[k];
     }
@@ -233,42 +201,18 @@ void shade_gouraud(const SpanContext& c, const ActiveTriangle& a, int32_t x0, in
   }
 }
 
-// The interpolated normal along a run: u(i) = u0 + i du, components < 2^31 ("Q30" units).
+// The interpolated normal along a run: u(i) = u0 + i du, from the entry's normal planes
+// (raster_active.hpp): components < 2^29 at covered pixels, and so the step too when the run
+// has a second pixel (0 otherwise).
 struct NormalRun {
   int64_t u0[3], du[3];
 };
 
-NormalRun normal_run(const ActiveTriangle& a, bool affine, int32_t x0, int32_t n) noexcept {
-  int64_t e[3];
-  int32_t de[3];
-  edge_values(a, x0, e);
-  edge_steps(a, de);
-  // Weights as in GouraudEval: < 2^31 at covered pixels, so |u| < 3 * 2^46 there, and the
-  // step is at most twice that over the run's n - 1 pixels (both ends are covered).
-  int sh = a.weight_shift;
-  if (affine) {
-    const int bits = bit_length64(static_cast<uint64_t>(e[0] + e[1] + e[2]));
-    sh = bits > 31 ? bits - 31 : 0;
-  }
-  int64_t w[3], dw[3];
-  for (int k = 0; k < 3; ++k) {
-    w[k] = (affine ? e[k] : e[k] * a.z[k]) >> sh;
-    dw[k] = n <= 1 ? 0 : (affine ? int64_t{de[k]} : int64_t{de[k]} * a.z[k]) >> sh;
-  }
+NormalRun normal_run(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t n) noexcept {
   NormalRun r{};
-  int64_t m = 0;
   for (int c = 0; c < 3; ++c) {
-    r.u0[c] = w[0] * a.v.normal[0][c] + w[1] * a.v.normal[1][c] + w[2] * a.v.normal[2][c];
-    r.du[c] = dw[0] * a.v.normal[0][c] + dw[1] * a.v.normal[1][c] + dw[2] * a.v.normal[2][c];
-    const int64_t end = r.u0[c] + r.du[c] * (n - 1);
-    if (abs64(r.u0[c]) > m) m = abs64(r.u0[c]);
-    if (abs64(end) > m) m = abs64(end);
-  }
-  // Then the vector below 2^30 per component at both ends.
-  const int s2 = bit_length64(static_cast<uint64_t>(m)) > 30 ? bit_length64(static_cast<uint64_t>(m)) - 30 : 0;
-  for (int c = 0; c < 3; ++c) {
-    r.u0[c] = shift_right_round64(r.u0[c], s2);
-    r.du[c] = shift_right_round64(r.du[c], s2);
+    r.u0[c] = static_cast<int32_t>(plane_at(a.v.normal[c], a, x0, y));
+    r.du[c] = n <= 1 ? 0 : a.v.normal[c].dx;
   }
   return r;
 }
@@ -363,11 +307,11 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
 }
 
 template <class W>
-void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t x0, int32_t x1,
+void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0, int32_t x1,
                       const W& out) noexcept {
   const FastShading& fs = *c.fast;
   const int32_t n = x1 - x0;
-  const NormalRun run = normal_run(a, c.affine, x0, n);
+  const NormalRun run = normal_run(a, y, x0, n);
   const bool blinn = fs.model == SpecularModel::blinn;
   const int nl = fs.count;
   if (nl == 1) {
@@ -432,7 +376,7 @@ Vec3<Q16_16> eye_at_pixel(const Viewport& vp, int32_t x, int32_t y, int32_t z) n
 
 void shade_phong_general(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
                          int32_t x1, uint8_t* line) noexcept {
-  const NormalRun run = normal_run(a, c.affine, x0, x1 - x0);
+  const NormalRun run = normal_run(a, y, x0, x1 - x0);
   using Raw = Fixed<int32_t, 30>;
   int64_t u[3] = {run.u0[0], run.u0[1], run.u0[2]};
   for (int32_t x = x0; x < x1; ++x) {
@@ -517,21 +461,21 @@ uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, in
     case Shading::flat: fill_run(c.format, c.dither, a.v.flat, y, x0, x1, line); break;
     case Shading::gouraud:
       if (fast16) {
-        shade_gouraud(c, a, x0, x1, Writer565{line, lut});
+        shade_gouraud(a, y, x0, x1, Writer565{line, lut});
       } else if (c.format == PixelFormat::rgb888) {
-        shade_gouraud(c, a, x0, x1, Writer888{line});
+        shade_gouraud(a, y, x0, x1, Writer888{line});
       } else {
-        shade_gouraud(c, a, x0, x1, WriterAny{&c, line, y});
+        shade_gouraud(a, y, x0, x1, WriterAny{&c, line, y});
       }
       break;
     case Shading::phong:
       if (c.fast != nullptr) {
         if (fast16) {
-          shade_phong_fast(c, a, x0, x1, Writer565{line, lut});
+          shade_phong_fast(c, a, y, x0, x1, Writer565{line, lut});
         } else if (c.format == PixelFormat::rgb888) {
-          shade_phong_fast(c, a, x0, x1, Writer888{line});
+          shade_phong_fast(c, a, y, x0, x1, Writer888{line});
         } else {
-          shade_phong_fast(c, a, x0, x1, WriterAny{&c, line, y});
+          shade_phong_fast(c, a, y, x0, x1, WriterAny{&c, line, y});
         }
       } else {
         shade_phong_general(c, a, y, x0, x1, line);

@@ -487,40 +487,47 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   for (int pi = 0; pi < n; ++pi) {
     const TrianglePiece& p = pieces[pi];
     ActiveTriangle a = base;
-    int vertex_of_walk[3];
-    setup_active(a, p.s, y, vertex_of_walk);
+    setup_active(a, p.s, y);
     a.order = g * 8u + static_cast<uint32_t>(pi);
     const bool identity = !clipped;
-    for (int i = 0; i < 3; ++i) {
-      const int k = vertex_of_walk[i];  // entries keep per-vertex data in walk order
+    int32_t attr[3][4] = {};  // per screen vertex of the piece, Q.15 (set_planes)
+    for (int k = 0; k < 3; ++k) {
       // Source weights of piece vertex k (identity unless clipped; a flipped unclipped
       // triangle has rows 1 and 2 swapped).
       const int32_t* b = p.bary_q30[k];
+      int j = 0;  // the source vertex, when identity
+      while (j < 2 && b[j] == 0) ++j;
       if (so.shading == Shading::gouraud) {
         for (int c = 0; c < 3; ++c) {
-          int64_t s = 0;
-          for (int j = 0; j < 3; ++j) s += int64_t{b[j]} * src_color[j][c];
-          const int64_t v = shift_right_round64(s, 30);
-          a.v.color[i][c] = static_cast<uint16_t>(v < 0 ? 0 : (v > 32768 ? 32768 : v));
+          int64_t v = src_color[j][c];
+          if (!identity) {
+            int64_t sum = 0;
+            for (int i = 0; i < 3; ++i) sum += int64_t{b[i]} * src_color[i][c];
+            v = shift_right_round64(sum, 30);
+          }
+          attr[k][c] = static_cast<int32_t>(v < 0 ? 0 : (v > 32768 ? 32768 : v));
         }
+        attr[k][3] = 32768;  // the denominator's 1.0
       } else if (so.shading == Shading::phong) {
         if (identity) {
-          int j = 0;
-          while (j < 2 && b[j] == 0) ++j;
-          a.v.normal[i][0] = to_q15(vn[j].x);
-          a.v.normal[i][1] = to_q15(vn[j].y);
-          a.v.normal[i][2] = to_q15(vn[j].z);
+          attr[k][0] = to_q15(vn[j].x);
+          attr[k][1] = to_q15(vn[j].y);
+          attr[k][2] = to_q15(vn[j].z);
         } else {
-          int64_t s[3] = {0, 0, 0};
-          for (int j = 0; j < 3; ++j) {
-            s[0] += int64_t{b[j]} * vn[j].x.raw;
-            s[1] += int64_t{b[j]} * vn[j].y.raw;
-            s[2] += int64_t{b[j]} * vn[j].z.raw;
+          int64_t sum[3] = {0, 0, 0};
+          for (int i = 0; i < 3; ++i) {
+            sum[0] += int64_t{b[i]} * vn[i].x.raw;
+            sum[1] += int64_t{b[i]} * vn[i].y.raw;
+            sum[2] += int64_t{b[i]} * vn[i].z.raw;
           }
-          for (int c = 0; c < 3; ++c)
-            a.v.normal[i][c] = to_q15(Q2_30::from_raw(shift_round_sat32(s[c], 30)));
+          for (int c = 0; c < 3; ++c) attr[k][c] = to_q15(Q2_30::from_raw(shift_round_sat32(sum[c], 30)));
         }
       }
+    }
+    if (so.shading == Shading::gouraud) {
+      set_planes(a, p.s, attr, 4, f.tgt.affine, a.v.gouraud);
+    } else if (so.shading == Shading::phong) {
+      set_planes(a, p.s, attr, 3, f.tgt.affine, a.v.normal);
     }
     if (!insert_active(f, a)) dropped = true;
   }

@@ -13,7 +13,7 @@
 namespace fw {
 
 // Limits for one scene on one target. max_active bounds the triangles that
-// overlap one row (104 bytes each); the stats' capacity_dropped must stay 0.
+// overlap one row (137 bytes each); the stats' capacity_dropped must stay 0.
 inline fixel::RendererLimits scene_limits(uint16_t width, uint16_t height, fixel::PixelFormat format,
                                           uint16_t objects, uint32_t vertices, uint32_t triangles,
                                           uint16_t max_active) {

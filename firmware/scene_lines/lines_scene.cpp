@@ -17,7 +17,7 @@ namespace {
 namespace S = fw::scenes::s1_sphere;
 
 // Triangles overlapping one row (the stats print active_peak); each slot
-// costs 101 bytes of the 16 KiB (ActiveTriangle + its x-order byte).
+// costs 137 bytes of the 16 KiB (ActiveTriangle + its x-order byte).
 constexpr uint16_t kMaxActive = fw::app::kLinesMaxActive;
 // As much as the 16 KiB allow beside .data, the rest of .bss and the 1 KiB
 // minimum stack the linker script enforces. The app prints what
@@ -29,7 +29,7 @@ constexpr uint16_t kMaxActive = fw::app::kLinesMaxActive;
 // bit-exact while the micro:bit build is short of RAM.
 constexpr size_t kArenaBytes = 64 * 1024;
 #else
-constexpr size_t kArenaBytes = 13728;
+constexpr size_t kArenaBytes = 12544;
 #endif
 alignas(8) uint8_t g_arena[kArenaBytes];
 

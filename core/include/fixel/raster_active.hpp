@@ -44,31 +44,58 @@ struct EdgeWalk {
   int32_t d;
 };
 
-// An active-list entry: 100 bytes, 4-byte aligned on every target (no 64-bit members).
+// One attribute as an affine function of the pixel: its value at the centre of the entry's
+// origin pixel (ox, oy) and its steps per pixel in x and y. Evaluated modulo 2^32
+// (plane_at), which is exact wherever the value itself is in range, as at covered pixels.
+struct Plane {
+  int32_t v;
+  int32_t dx;
+  int32_t dy;
+};
+
+// An active-list entry: 136 bytes, 4-byte aligned on every target (no 64-bit members).
 // Walk i belongs to edge vertex_of_walk[i] of the screen triangle (setup_active), which is
-// opposite that vertex (raster_triangle.hpp); the per-vertex data (z, colours, normals)
-// are stored in walk order, so weight i = E of walk i pairs with z[i] and v.*[i].
+// opposite that vertex (raster_triangle.hpp); the vertex depths are stored in walk order,
+// so weight i = E of walk i pairs with z[i].
 // Walks 0 .. n_left-1 bound the span on the left, n_left .. n_walk-1 on the right. A
 // triangle with a horizontal edge has n_walk = 2 and keeps that edge's constant-along-the-
 // row value in walk[2] instead (E as int64 in x | f << 32 and its row step 16B in qs).
+// The shading inputs are planes (set_planes): with zeta_k = z_k / max z (perspective; 1 when
+// affine) and lambda_k = E_k / area2, an attribute a_k becomes sum(lambda_k zeta_k a_k), an
+// affine function of the screen position, scaled so that it is < 2^29 at covered pixels:
+//  - Gouraud: the channels' numerators sum(lambda zeta c_k) (c_k in UQ1.15) and their
+//    common denominator sum(lambda zeta) (1.0 = 2^15 per vertex); colour = N / D;
+//  - Phong: the normal's components sum(lambda zeta n_k) (n_k in Q1.15), whose direction
+//    is the perspective-correct interpolated normal's (the scale goes with the renormalising).
 struct ActiveTriangle {
   EdgeWalk walk[3];
   uint32_t z[3];        // near / w per vertex, Q0.28
   uint32_t order;       // submission order: global triangle index * 8 + piece
   int16_t y_end;        // first row past the triangle
+  int16_t ox, oy;       // the planes' origin pixel
   uint8_t object;       // index into Scene::objects (RendererLimits::max_objects <= 255)
   uint8_t shading;      // Shading
   uint8_t layout;       // bits 0-1 n_left, 2-3 n_walk; bit 4 + i: walk i's edge needs E >= 1
                         // (it is not a top-left edge); bit 7: area2 < 2^31 (edge_values32)
-  uint8_t weight_shift;  // interpolation weights E_k z_k >> weight_shift are < 2^31
   union {
     PixelRgb8 flat;       // flat colour
-    uint16_t color[3][3]; // Gouraud: per-vertex colour, UQ1.15 per channel
-    int16_t normal[3][3]; // Phong: per-vertex eye normal, Q1.15 (unnormalised is fine)
+    Plane gouraud[4];     // Gouraud: red, green, blue numerators, denominator
+    Plane normal[3];      // Phong: the normal's x, y, z
   } v;
 };
 
-static_assert(sizeof(ActiveTriangle) == 100, "the RAM formula in renderer.hpp counts 100 B per entry");
+static_assert(sizeof(ActiveTriangle) == 136, "the RAM formula in renderer.hpp counts 136 B per entry");
+
+// Sets a.ox, a.oy and planes out[0 .. count) from per-vertex attributes attr[k][i] (screen
+// vertex k of s, Q.15: |attr| <= 2^15) weighted by the vertex depths (or not, `affine`).
+void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3][4], int count,
+                bool affine, Plane* out) noexcept;
+
+// A plane's value at the centre of pixel (x, y), modulo 2^32.
+inline uint32_t plane_at(const Plane& p, const ActiveTriangle& a, int32_t x, int32_t y) noexcept {
+  return static_cast<uint32_t>(p.v) + static_cast<uint32_t>(p.dx) * (static_cast<uint32_t>(x) - static_cast<uint32_t>(a.ox)) +
+         static_cast<uint32_t>(p.dy) * (static_cast<uint32_t>(y) - static_cast<uint32_t>(a.oy));
+}
 
 inline int n_left(const ActiveTriangle& a) noexcept { return a.layout & 3; }
 inline int n_walk(const ActiveTriangle& a) noexcept { return (a.layout >> 2) & 3; }

@@ -8,13 +8,15 @@
 //  - depth (only where spans overlap): near / w is affine in screen space, so z(p) =
 //    sum(E_k z_k) / sum(E_k) exactly at the first pixel of a span, then stepped by
 //    depth_step (Q0.28, rounded) per pixel;
-//  - Gouraud: the colour is perspective-correct at the first and last pixel of the span and
-//    every kGouraudSegment pixels between (32-bit weights, one division, raster_span.cpp),
-//    linear between them, 8 bits + 16 fraction bits per channel; RGB565 without dithering
-//    goes through one 16-bit table per channel (three loads, two ORs, one store a pixel);
-//  - Phong: the unnormalised normal u(x) = sum(E_k(x) z_k n_k) is linear along the row (its
-//    scale is irrelevant because it is renormalised), so N.L, N.H (or N.V) are linear and
-//    |u|^2 is quadratic: all three are forward-differenced exactly in int64 and only one
+//  - Gouraud: the colour is N_c / D from the entry's planes (raster_active.hpp), exact
+//    (perspective-correct) at the first and last pixel of the span and every
+//    kGouraudSegment pixels between (one reciprocal of D, division-free on cores without a
+//    divide instruction, fixel/recip.hpp), linear between them, 8 bits + 16 fraction bits
+//    per channel; RGB565 without dithering goes through one 16-bit table per channel (three
+//    loads, two ORs, one store a pixel);
+//  - Phong: the unnormalised normal u = sum(lambda_k zeta_k n_k) is a plane (its scale is
+//    irrelevant because it is renormalised), so N.L, N.H (or N.V) are linear along the row
+//    and |u|^2 is quadratic: all three are forward-differenced exactly in int64 and only one
 //    rsqrt per pixel remains (lighting_fast.hpp); one directional light has its own loop
 //    with every difference in a register. Point lights or a local viewer fall back
 //    to the general model with the eye position rebuilt from the pixel and its depth.

@@ -1,0 +1,51 @@
+// Reciprocals for the span loop without a divide instruction. Owns recip31 and its
+// division-free form recip31_seeded, which returns the same quotient.
+#pragma once
+
+#include <stdint.h>
+
+namespace fixel {
+namespace detail {
+struct RecipSeed {
+  uint16_t v[256];
+};
+// 2^31 / d at the midpoint of each of 256 intervals of [2^15, 2^16): within 2^-9.
+constexpr RecipSeed make_recip_seed() noexcept {
+  RecipSeed t{};
+  for (uint32_t i = 0; i < 256; ++i) t.v[i] = static_cast<uint16_t>((1u << 31) / ((1u << 15) + 128u * i + 64u));
+  return t;
+}
+inline constexpr RecipSeed kRecipSeed = make_recip_seed();
+}  // namespace detail
+
+// floor(2^31 / d) for d in [2^15, 2^16) with no division: the seed, one Newton step (good to
+// about 2^-17) and a remainder correction of a step or two. tests/unit/recip.cpp checks it
+// against the division for every d.
+inline uint32_t recip31_seeded(uint32_t d) noexcept {
+  uint32_t r = detail::kRecipSeed.v[(d >> 7) - 256u];
+  const int32_t e = static_cast<int32_t>((1u << 31) - d * r);  // |e| < 2^23
+  r = static_cast<uint32_t>(static_cast<int32_t>(r) + ((static_cast<int32_t>(r) * (e >> 8)) >> 23));
+  int32_t rem = static_cast<int32_t>((1u << 31) - d * r);
+  while (rem < 0) {
+    --r;
+    rem += static_cast<int32_t>(d);
+  }
+  while (rem >= static_cast<int32_t>(d)) {
+    ++r;
+    rem -= static_cast<int32_t>(d);
+  }
+  return r;
+}
+
+// floor(2^31 / d) for d in [2^15, 2^16): the division where the core has a divide
+// instruction, the seeded form where it is a library call of some 50 instructions
+// (Cortex-M0, ARM926); the same value either way.
+inline uint32_t recip31(uint32_t d) noexcept {
+#if defined(__ARM_ARCH) && !defined(__ARM_FEATURE_IDIV)
+  return recip31_seeded(d);
+#else
+  return (1u << 31) / d;
+#endif
+}
+
+}  // namespace fixel

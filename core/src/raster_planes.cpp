@@ -1,0 +1,66 @@
+// set_planes: the shading inputs of an active entry as affine functions of the pixel
+// (raster_active.hpp).
+#include "fixel/raster_active.hpp"
+
+namespace fixel {
+namespace {
+
+int bit_length(uint64_t v) noexcept { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
+uint64_t mag(int64_t v) noexcept { return v < 0 ? 0u - static_cast<uint64_t>(v) : static_cast<uint64_t>(v); }
+
+// round(v / 2^s) for s > 0, v * 2^-s modulo 2^64 for s <= 0; then modulo 2^32.
+int32_t scale_wrap(int64_t v, int s) noexcept {
+  const uint64_t r = s > 0 ? static_cast<uint64_t>((v + (int64_t{1} << (s - 1))) >> s)
+                           : static_cast<uint64_t>(v) << -s;
+  return static_cast<int32_t>(static_cast<uint32_t>(r));
+}
+
+}  // namespace
+
+// With E_k(x, y) = 16 A_k x + 16 B_k y + E_k(0, 0) exact (int64) and weights a_k = zeta_k
+// attr_k (zeta_k in Q0.15, < 2^15, so |a_k| <= 2^30), plane value = sum(E_k a_k) / 2^s with
+// s = bits(area2) + 1: since sum(E_k) = area2 and |attr| <= 2^15 that is < 2^29 at covered
+// pixels. The origin is the pixel under vertex 0, where |E_k| <= area2 + 8 (|A_k| + |B_k|),
+// so the int64 sums cannot overflow once the weights drop t bits (bm - 31 below; t > 0 only
+// for triangles far larger than any screen). The coefficients are rounded to nearest, so a
+// value d pixels from the origin is within (1 + d) / 2 units (2^-29 of full scale) of exact.
+void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3][4], int count,
+                bool affine, Plane* out) noexcept {
+  const TriangleEdges e = make_edges(s);
+  const int32_t ox = s.v[0].x_q4 >> 4, oy = s.v[0].y_q4 >> 4;  // arithmetic: floor
+  a.ox = static_cast<int16_t>(ox);
+  a.oy = static_cast<int16_t>(oy);
+  uint32_t zmax = 1;
+  for (int k = 0; k < 3; ++k) zmax = s.v[k].z_q28 > zmax ? s.v[k].z_q28 : zmax;
+  const int zb = bit_length(zmax);
+  int64_t eo[3], ea[3], eb[3];
+  uint64_t m = 0;
+  for (int k = 0; k < 3; ++k) {
+    ea[k] = int64_t{e.e[k].a} * 16;
+    eb[k] = int64_t{e.e[k].b} * 16;
+    eo[k] = e.e[k].at(pixel_centre_q4(ox), pixel_centre_q4(oy));
+    const uint64_t mk[3] = {mag(eo[k]), mag(ea[k]), mag(eb[k])};
+    for (const uint64_t v : mk) m = v > m ? v : m;
+  }
+  const int64_t area = eo[0] + eo[1] + eo[2];  // sum of the edge functions, everywhere
+  const int bm = bit_length(m);
+  const int t = bm > 31 ? bm - 31 : 0;
+  const int sh = bit_length(mag(area)) + 1 - t;
+  uint32_t zeta[3];
+  for (int k = 0; k < 3; ++k) {
+    const uint32_t z = s.v[k].z_q28;
+    zeta[k] = affine ? (1u << 15) - 1u : (zb > 15 ? z >> (zb - 15) : z << (15 - zb));
+  }
+  for (int i = 0; i < count; ++i) {
+    int64_t v = 0, dx = 0, dy = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int64_t w = (int64_t{attr[k][i]} * zeta[k]) >> t;
+      v += eo[k] * w;
+      dx += ea[k] * w;
+      dy += eb[k] * w;
+    }
+    out[i] = {scale_wrap(v, sh), scale_wrap(dx, sh), scale_wrap(dy, sh)};
+  }
+}
+
+}  // namespace fixel
