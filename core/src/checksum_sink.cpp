@@ -1,4 +1,4 @@
-// ChecksumSink: FNV-1a over every line, with an ordering check.
+// ChecksumSink: FNV-1a over the words of every line, with an ordering check.
 #include "fixel/checksum_sink.hpp"
 
 namespace fixel {
@@ -17,10 +17,16 @@ bool ChecksumSink::write_lines(uint16_t y, uint16_t count, const uint8_t* data) 
   for (uint16_t i = 0; i < count; ++i) {
     const uint32_t line_y = uint32_t{y} + i;
     if (line_y != lines_) in_order_ = false;
-    mix(static_cast<uint8_t>(line_y & 0xFFu));
-    mix(static_cast<uint8_t>(line_y >> 8));
+    mix(line_y);
     const uint8_t* p = data + i * info_.stride;
-    for (size_t k = 0; k < n; ++k) mix(p[k]);
+    size_t k = 0;
+    for (; k + 4 <= n; k += 4)
+      mix(uint32_t{p[k]} | uint32_t{p[k + 1]} << 8 | uint32_t{p[k + 2]} << 16 | uint32_t{p[k + 3]} << 24);
+    if (k < n) {
+      uint32_t tail = 0;
+      for (int s = 0; k < n; ++k, s += 8) tail |= uint32_t{p[k]} << s;
+      mix(tail);
+    }
     ++lines_;
   }
   return true;

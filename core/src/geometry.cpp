@@ -127,11 +127,11 @@ ObjectXform make_object_xform(const Mat4<Q16_16>& view, const Mat4<Q16_16>& mode
 }
 
 Vec3<Q16_16> eye_position(const ObjectXform& x, MeshPosition p) noexcept {
-  const int32_t c[3] = {p.x.raw, p.y.raw, p.z.raw};
+  const int16_t c[3] = {p.x.raw, p.y.raw, p.z.raw};
   Q16_16 r[3];
   for (int i = 0; i < 3; ++i) {
     int64_t s = int64_t{x.modelview.m[i][3].raw} * 4096;  // translation, Q16 -> Q28
-    for (int j = 0; j < 3; ++j) s += int64_t{x.modelview.m[i][j].raw} * c[j];
+    for (int j = 0; j < 3; ++j) s += smul32x16_wide(x.modelview.m[i][j].raw, c[j]);
     r[i] = Q16_16::from_raw(shift_round_sat32(s, 12));
   }
   return {r[0], r[1], r[2]};
@@ -139,19 +139,19 @@ Vec3<Q16_16> eye_position(const ObjectXform& x, MeshPosition p) noexcept {
 
 Q16_16 eye_depth(const ObjectXform& x, MeshPosition p) noexcept {
   int64_t s = int64_t{x.modelview.m[2][3].raw} * 4096;
-  s += int64_t{x.modelview.m[2][0].raw} * p.x.raw;
-  s += int64_t{x.modelview.m[2][1].raw} * p.y.raw;
-  s += int64_t{x.modelview.m[2][2].raw} * p.z.raw;
+  s += smul32x16_wide(x.modelview.m[2][0].raw, p.x.raw);
+  s += smul32x16_wide(x.modelview.m[2][1].raw, p.y.raw);
+  s += smul32x16_wide(x.modelview.m[2][2].raw, p.z.raw);
   return Q16_16::from_raw(shift_round_sat32(s, 12));
 }
 
 Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept {
-  const int32_t c[3] = {n.x.raw, n.y.raw, n.z.raw};
+  const int16_t c[3] = {n.x.raw, n.y.raw, n.z.raw};
   if (x.rigid) {  // a rotation (Q2.30) of a unit Q1.15 normal: Q3.45 -> Q2.30
     Q2_30 r[3];
     for (int i = 0; i < 3; ++i) {
-      const int64_t s = int64_t{x.normal_m[i][0]} * c[0] + int64_t{x.normal_m[i][1]} * c[1] +
-                        int64_t{x.normal_m[i][2]} * c[2];
+      const int64_t s = smul32x16_wide(x.normal_m[i][0], c[0]) + smul32x16_wide(x.normal_m[i][1], c[1]) +
+                        smul32x16_wide(x.normal_m[i][2], c[2]);
       r[i] = Q2_30::from_raw(shift_round_sat32(s, 15));
     }
     return {r[0], r[1], r[2]};

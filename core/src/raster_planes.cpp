@@ -61,6 +61,20 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3
     }
     out[i] = {scale_wrap(v, sh), scale_wrap(dx, sh), scale_wrap(dy, sh)};
   }
+  // D is affine, so over the triangle it lies between its vertex values area2 w_k / 2^sh.
+  // A common shift that brings the largest into [2^15, 2^16) keeps the smallest >= 2^14 +
+  // 2^8 when the vertex depths differ by less than a factor of about 2 (nearly always).
+  a.d_shift = kNoDShift;
+  if (count == 4 && sh > 0 && t == 0) {
+    int64_t dmin = INT64_MAX, dmax = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int64_t dk = (area * ((int64_t{attr[k][3]} * zeta[k]) >> t)) >> sh;
+      dmin = dk < dmin ? dk : dmin;
+      dmax = dk > dmax ? dk : dmax;
+    }
+    const int gs = bit_length(static_cast<uint64_t>(dmax)) - 16;
+    if (gs >= 0 && gs < 31 && (dmin >> gs) >= (1 << 14) + (1 << 8)) a.d_shift = static_cast<uint8_t>(gs);
+  }
 }
 
 }  // namespace fixel

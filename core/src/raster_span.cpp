@@ -9,6 +9,14 @@ namespace {
 constexpr int64_t abs64(int64_t v) noexcept { return v < 0 ? -v : v; }
 
 
+// Pixel stores into the line: every 16-bit pixel of a line is 2-byte aligned (lines start
+// 8-byte aligned in the band, strides are even), so these are single STRH / STR even on
+// Cortex-M0, which has no unaligned access (there memcpy would be a library call a pixel).
+typedef uint16_t __attribute__((may_alias)) alias_u16;
+typedef uint32_t __attribute__((may_alias)) alias_u32;
+inline void store16(uint8_t* p, uint16_t v) noexcept { *reinterpret_cast<alias_u16*>(p) = v; }
+inline void store32(uint8_t* p, uint32_t v) noexcept { *reinterpret_cast<alias_u32*>(p) = v; }
+
 inline uint32_t threshold(const SpanContext& c, int32_t x, int32_t y) noexcept {
   return c.dither ? dither_threshold(static_cast<uint32_t>(x), static_cast<uint32_t>(y))
                   : kRoundThreshold;
@@ -65,7 +73,7 @@ struct Writer565 {
   const Lut565* lut;
   void put(int32_t x, uint32_t r, uint32_t g, uint32_t b) const noexcept {
     const uint16_t v = static_cast<uint16_t>(lut->r[r] | lut->g[g] | lut->b[b]);
-    __builtin_memcpy(line + 2 * x, &v, 2);
+    store16(line + 2 * x, v);
   }
   // n pixels from x: channels 8.16 (+ 0.5 folded in) stepped linearly. The values stay in
   // [0, 256 << 16) (shade_gouraud), so unsigned modular steps are exact and index directly.
@@ -76,7 +84,7 @@ struct Writer565 {
     uint8_t* const end = p + 2 * n;
     for (; p != end; p += 2) {
       const uint16_t v = static_cast<uint16_t>(lr[r >> 16] | lg[g >> 16] | lb[b >> 16]);
-      __builtin_memcpy(p, &v, 2);
+      store16(p, v);
       r += dr;
       g += dg;
       b += db;
@@ -127,12 +135,14 @@ struct WriterAny {
 struct GouraudEval {
   uint32_t n[4];  // N_r, N_g, N_b, D at x0
   uint32_t d[4];  // their steps per pixel
+  int gs;         // the entry's d_shift
 
   void init(const ActiveTriangle& t, int32_t x0, int32_t y) noexcept {
     for (int i = 0; i < 4; ++i) {
       n[i] = plane_at(t.v.gouraud[i], t, x0, y);
       d[i] = static_cast<uint32_t>(t.v.gouraud[i].dx);
     }
+    gs = t.d_shift;
   }
 
   // The colour dx pixels right of x0.
@@ -144,14 +154,25 @@ struct GouraudEval {
       return;
     }
     uint32_t dd = static_cast<uint32_t>(den);
-    const int sh = 16 - __builtin_clz(dd);  // bits(D) - 16
-    dd = sh >= 0 ? dd >> sh : dd << -sh;    // [2^15, 2^16)
-    const uint32_t r = recip31(dd);         // (2^15, 2^16]
+    int shr = gs, shl = 0;  // N_c and D scale by 2^-shr 2^shl
+    uint32_t r = 0;
+    if (gs != kNoDShift) {  // the entry's common shift: D >> gs in [2^14, 2^16]
+      dd >>= gs;
+      dd = dd > 0xFFFFu ? 0xFFFFu : (dd < (1u << 14) ? 1u << 14 : dd);
+      r = dd >= (1u << 15) ? recip31(dd) : recip31(dd << 1) << 1;  // (2^15, 2^17]
+    } else {
+      const int sh = 16 - __builtin_clz(dd);  // bits(D) - 16
+      shr = sh > 0 ? sh : 0;
+      shl = sh < 0 ? -sh : 0;
+      dd = (dd >> shr) << shl;  // [2^15, 2^16)
+      r = recip31(dd);          // (2^15, 2^16]
+    }
     for (int c = 0; c < 3; ++c) {
       int32_t num = static_cast<int32_t>(n[c] + d[c] * u);
-      num = num < 0 ? 0 : (num > den ? den : num);  // N_c in [0, D] at covered pixels
-      const uint32_t nn = sh >= 0 ? static_cast<uint32_t>(num) >> sh : static_cast<uint32_t>(num) << -sh;
-      // nn r <= 2^31 (the fraction N / D in Q.31); >> 15 then * 255: 8 bits + 16 fraction bits.
+      num = num < 0 ? 0 : num;  // N_c in [0, D] at covered pixels
+      const uint32_t nn = (static_cast<uint32_t>(num) >> shr) << shl;
+      // nn r <= 2^31 + a little (the fraction N / D in Q.31); >> 15 then * 255: 8 bits + 16
+      // fraction bits (modular where N exceeds D, which only a degenerate entry does).
       const uint32_t v = ((nn * r) >> 15) * 255u;
       out[c] = static_cast<int32_t>(v > (255u << 16) ? 255u << 16 : v);
     }
@@ -205,13 +226,13 @@ void shade_gouraud(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t x1,
 // (raster_active.hpp): components < 2^29 at covered pixels, and so the step too when the run
 // has a second pixel (0 otherwise).
 struct NormalRun {
-  int64_t u0[3], du[3];
+  int32_t u0[3], du[3];
 };
 
 NormalRun normal_run(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t n) noexcept {
   NormalRun r{};
   for (int c = 0; c < 3; ++c) {
-    r.u0[c] = static_cast<int32_t>(plane_at(a.v.normal[c], a, x0, y));
+    r.u0[c] = static_cast<int32_t>(plane_at(a.v.normal[c], a, x0, y));  // modulo 2^32
     r.du[c] = n <= 1 ? 0 : a.v.normal[c].dx;
   }
   return r;
@@ -247,22 +268,20 @@ inline int32_t cos_of(int32_t v, ScaleFactor r) noexcept {
   return neg ? -m : m;
 }
 
-// Modular int64 arithmetic for the forward differences below. normal_run bounds the normal
-// at the run's pixels (< 2^30 per component), so every dot and |u|^2 used there fits int64,
-// but the differences need not: |du| reaches 2^31 on a 2-pixel run and du.du 3 * 2^62
+// Modular int64 arithmetic for the forward differences below. The normal's components are
+// int32 (< 2^29 at the run's pixels), so every product is one exact 32x32->64 multiply
+// (smul32_wide: no __aeabi_lmul on Cortex-M0) and every dot and |u|^2 used fits int64, but
+// the differences need not: on a degenerate entry |du| reaches 2^31 and du.du 3 * 2^62
 // (found by fuzz.raster). Modular sums are exact wherever the value used is in range.
 inline int64_t wrap_add(int64_t a, int64_t b) noexcept {
   return static_cast<int64_t>(static_cast<uint64_t>(a) + static_cast<uint64_t>(b));
 }
-inline int64_t wrap_mul(int64_t a, int64_t b) noexcept {
-  return static_cast<int64_t>(static_cast<uint64_t>(a) * static_cast<uint64_t>(b));
-}
-inline int64_t wrap_dot(const int64_t u[3], const int64_t v[3]) noexcept {
-  return wrap_add(wrap_add(wrap_mul(u[0], v[0]), wrap_mul(u[1], v[1])), wrap_mul(u[2], v[2]));
+inline int64_t wrap_dot(const int32_t u[3], const int32_t v[3]) noexcept {
+  return wrap_add(wrap_add(smul32_wide(u[0], v[0]), smul32_wide(u[1], v[1])), smul32_wide(u[2], v[2]));
 }
 
-inline int64_t dot_q30(const int64_t u[3], const Vec3<Q2_30>& l) noexcept {
-  const int64_t v[3] = {l.x.raw, l.y.raw, l.z.raw};
+inline int64_t dot_q30(const int32_t u[3], const Vec3<Q2_30>& l) noexcept {
+  const int32_t v[3] = {l.x.raw, l.y.raw, l.z.raw};
   return wrap_dot(u, v);
 }
 
@@ -286,7 +305,8 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
     d1 = wrap_add(wrap_add(udu, udu), dudu);
     d2 = wrap_add(dudu, dudu);
   }
-  const uint32_t b0 = fs.base[0], b1 = fs.base[1], b2 = fs.base[2];
+  const uint32_t b0 = one_light_base(fs.base[0]), b1 = one_light_base(fs.base[1]),
+                 b2 = one_light_base(fs.base[2]);
   for (int32_t x = x0;;) {
     const ScaleFactor r = rsqrt60(static_cast<uint64_t>(uu < 0 ? 0 : uu));
     FastAccum acc{{b0, b1, b2}};
@@ -294,7 +314,7 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
     if (cl > 0) {
       const int32_t cx = cos_of(static_cast<int32_t>(dx >> 31), r);
       const int32_t u = kBlinn ? (1 << 30) - cx : phong_u_q30(cl, cx, lt.lv_q30);
-      fast_add(acc, lt, cl, spec.lookup(u));
+      fast_add_first(acc, lt, cl, spec.lookup(u));
     }
     out.put(x, finish8(acc.c[0]), finish8(acc.c[1]), finish8(acc.c[2]));
     if (++x == x1) break;
@@ -378,7 +398,7 @@ void shade_phong_general(const SpanContext& c, const ActiveTriangle& a, int32_t 
                          int32_t x1, uint8_t* line) noexcept {
   const NormalRun run = normal_run(a, y, x0, x1 - x0);
   using Raw = Fixed<int32_t, 30>;
-  int64_t u[3] = {run.u0[0], run.u0[1], run.u0[2]};
+  int64_t u[3] = {run.u0[0], run.u0[1], run.u0[2]};  // |u| < 2^31 per component
   for (int32_t x = x0; x < x1; ++x) {
     // |u| < 2^31 per component: halve into int32 (direction only).
     const Vec3<Raw> v{Raw::from_raw(static_cast<int32_t>(u[0] >> 1)),
@@ -439,13 +459,13 @@ void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, in
     const uint16_t v = static_cast<uint16_t>(l.r[c.r] | l.g[c.g] | l.b[c.b]);
     uint8_t* p = line + 2 * x0;
     uint8_t* const end = line + 2 * x1;
-    if ((x0 & 1) != 0) {  // to a 4-byte boundary (lines start 8-aligned, stride is even)
-      __builtin_memcpy(p, &v, 2);
+    if ((reinterpret_cast<uintptr_t>(p) & 2u) != 0 && p != end) {  // to a 4-byte boundary
+      store16(p, v);
       p += 2;
     }
     const uint32_t vv = uint32_t{v} | (uint32_t{v} << 16);  // two pixels, either byte order
-    for (; end - p >= 4; p += 4) __builtin_memcpy(p, &vv, 4);
-    if (p != end) __builtin_memcpy(p, &v, 2);
+    for (; end - p >= 4; p += 4) store32(p, vv);
+    if (p != end) store16(p, v);
     return;
   }
   fill_span(f, c, static_cast<uint32_t>(x1 - x0), line, static_cast<uint32_t>(x0),

@@ -187,22 +187,20 @@ void project_object(Frame& f, uint16_t o) {
   }
 }
 
-// First row of triangle t of object o, or false when it is culled (or has a bad index). Every
-// scan of the triangle list gives the same answer; only the first (count) updates the stats.
-bool first_row_of(Frame& f, uint16_t o, uint32_t t, bool count, int32_t* first_row) {
-  const SceneObject& so = f.scene->objects[o];
-  const Mesh& mesh = *so.mesh;
-  const ObjectFrame& of = f.obj[o];
-  RenderStats& st = count ? *f.st : f.uncounted;
-  const MeshTriangle& tri = mesh.triangles[t];
-  ++st.triangles_in;
-  if (!indices_ok(mesh, tri)) {
-    ++st.bad_index;
-    return false;
-  }
-  *first_row = 0;
-  if (f.cache_y != nullptr) {
-    const int16_t* cache_y = f.cache_y + of.vbase;
+// What a scan of one object's triangles reads, hoisted out of the triangle loop.
+struct ObjectScan {
+  uint16_t object;
+  const SceneObject* so;
+  const ObjectFrame* of;
+  const CachedVertex* cache;  // null in compact mode
+  const int16_t* cache_y;     // null unless compact
+};
+
+// first_row_of for the compact cache and for triangles that need the clipper.
+__attribute__((noinline)) bool first_row_slow(Frame& f, const ObjectScan& os, const MeshTriangle& tri,
+                                              RenderStats& st, int32_t* first_row) {
+  if (os.cache_y != nullptr) {
+    const int16_t* cache_y = os.cache_y;
     if (cache_y[tri.v[0]] != kNeedsClip && cache_y[tri.v[1]] != kNeedsClip && cache_y[tri.v[2]] != kNeedsClip) {
       // Rows only; culling (facing, zero area, x off screen) happens at activation.
       ScreenTriangle rows{};
@@ -216,57 +214,72 @@ bool first_row_of(Frame& f, uint16_t o, uint32_t t, bool count, int32_t* first_r
       *first_row = y0 < 0 ? 0 : y0;
       return true;
     }
-  } else {
-    const CachedVertex* cache = f.cache + of.vbase;
-    const CachedVertex& c0 = cache[tri.v[0]];
-    const CachedVertex& c1 = cache[tri.v[1]];
-    const CachedVertex& c2 = cache[tri.v[2]];
-    if (c0.x_q4 != kNeedsClip && c1.x_q4 != kNeedsClip && c2.x_q4 != kNeedsClip) {
-      // Same integers make_pieces would see: the cache holds the snapped projections.
-      const int64_t area = int64_t{c1.x_q4 - c0.x_q4} * (c2.y_q4 - c0.y_q4) -
-                           int64_t{c2.x_q4 - c0.x_q4} * (c1.y_q4 - c0.y_q4);
-      if (area == 0) {
-        ++st.degenerate;
-        ++st.triangles_culled;
-        return false;
-      }
-      if (area > 0 && so.cull_backfaces) {  // front faces have area2 < 0 (y down)
-        ++st.triangles_culled;
-        return false;
-      }
-      // pieces_on_screen for one unclipped triangle, with shifts for the divisions by 16.
-      int32_t xlo = c0.x_q4, xhi = c0.x_q4, ylo = c0.y_q4, yhi = c0.y_q4;
-      const CachedVertex* rest[2] = {&c1, &c2};
-      for (const CachedVertex* c : rest) {
-        xlo = c->x_q4 < xlo ? c->x_q4 : xlo;
-        xhi = c->x_q4 > xhi ? c->x_q4 : xhi;
-        ylo = c->y_q4 < ylo ? c->y_q4 : ylo;
-        yhi = c->y_q4 > yhi ? c->y_q4 : yhi;
-      }
-      const int32_t col0 = (xlo + 7) >> 4, col1 = (xhi - 8) >> 4;  // centres inside, as row_range
-      const int32_t row0 = (ylo + 7) >> 4, row_end = ((yhi - 8) >> 4) + 1;
-      if (col0 > col1 || col1 < 0 || col0 >= f.vp.width || row_end <= 0 || row0 >= f.vp.height ||
-          row0 >= row_end) {
-        ++st.triangles_culled;
-        return false;
-      }
-      *first_row = row0 < 0 ? 0 : row0;
-      return true;
-    }
   }
-  return bucket_clipped(f, so, of, tri, st, first_row);
+  return bucket_clipped(f, *os.so, *os.of, tri, st, first_row);
+}
+
+// First row of triangle t, or false when it is culled (or has a bad index). Every scan of
+// the triangle list gives the same answer; only the first counts into the real stats.
+__attribute__((always_inline)) inline bool first_row_of(Frame& f, const ObjectScan& os, uint32_t t, RenderStats& st, int32_t* first_row) {
+  const Mesh& mesh = *os.so->mesh;
+  const MeshTriangle& tri = mesh.triangles[t];
+  ++st.triangles_in;
+  if (!indices_ok(mesh, tri)) {
+    ++st.bad_index;
+    return false;
+  }
+  *first_row = 0;
+  if (os.cache == nullptr) return first_row_slow(f, os, tri, st, first_row);
+  const CachedVertex& c0 = os.cache[tri.v[0]];
+  const CachedVertex& c1 = os.cache[tri.v[1]];
+  const CachedVertex& c2 = os.cache[tri.v[2]];
+  if (c0.x_q4 == kNeedsClip || c1.x_q4 == kNeedsClip || c2.x_q4 == kNeedsClip)
+    return first_row_slow(f, os, tri, st, first_row);
+  // Same integers make_pieces would see: the cache holds the snapped projections.
+  const int64_t area = int64_t{c1.x_q4 - c0.x_q4} * (c2.y_q4 - c0.y_q4) -
+                       int64_t{c2.x_q4 - c0.x_q4} * (c1.y_q4 - c0.y_q4);
+  if (area == 0) {
+    ++st.degenerate;
+    ++st.triangles_culled;
+    return false;
+  }
+  if (area > 0 && os.so->cull_backfaces) {  // front faces have area2 < 0 (y down)
+    ++st.triangles_culled;
+    return false;
+  }
+  // pieces_on_screen for one unclipped triangle, with shifts for the divisions by 16.
+  int32_t xlo = c0.x_q4, xhi = c0.x_q4, ylo = c0.y_q4, yhi = c0.y_q4;
+  const CachedVertex* rest[2] = {&c1, &c2};
+  for (const CachedVertex* c : rest) {
+    xlo = c->x_q4 < xlo ? c->x_q4 : xlo;
+    xhi = c->x_q4 > xhi ? c->x_q4 : xhi;
+    ylo = c->y_q4 < ylo ? c->y_q4 : ylo;
+    yhi = c->y_q4 > yhi ? c->y_q4 : yhi;
+  }
+  const int32_t col0 = (xlo + 7) >> 4, col1 = (xhi - 8) >> 4;  // centres inside, as row_range
+  const int32_t row0 = (ylo + 7) >> 4, row_end = ((yhi - 8) >> 4) + 1;
+  if (col0 > col1 || col1 < 0 || col0 >= f.vp.width || row_end <= 0 || row0 >= f.vp.height ||
+      row0 >= row_end) {
+    ++st.triangles_culled;
+    return false;
+  }
+  *first_row = row0 < 0 ? 0 : row0;
+  return true;
 }
 
 // Calls fn(global index, first row) for every triangle that survives culling, in
 // submission order.
 template <class Fn>
 void scan_triangles(Frame& f, bool count, Fn fn) {
+  RenderStats& st = count ? *f.st : f.uncounted;
   for (uint16_t o = 0; o < f.scene->object_count; ++o) {
-    const uint32_t n = f.scene->objects[o].mesh->triangle_count;
-    const uint32_t tbase = f.obj[o].tbase;
+    const ObjectFrame& of = f.obj[o];
+    const ObjectScan os{o, &f.scene->objects[o], &of, f.cache != nullptr ? f.cache + of.vbase : nullptr,
+                        f.cache_y != nullptr ? f.cache_y + of.vbase : nullptr};
+    const uint32_t n = os.so->mesh->triangle_count;
     for (uint32_t t = 0; t < n; ++t) {
       int32_t fr = 0;
-      if (first_row_of(f, o, t, count, &fr)) fn(tbase + t, fr);
+      if (first_row_of(f, os, t, st, &fr)) fn(of.tbase + t, fr);
     }
   }
 }

@@ -27,6 +27,20 @@ TEST_CASE("portable 32x32->64 product equals the native one") {
     }
 }
 
+TEST_CASE("portable 32x16->64 product equals the native one") {
+  std::mt19937_64 rng(777);
+  for (int i = 0; i < 200000; ++i) {
+    const int32_t a = static_cast<int32_t>(static_cast<uint32_t>(rng()));
+    const int16_t b = static_cast<int16_t>(static_cast<uint16_t>(rng()));
+    REQUIRE(smul32x16_wide_portable(a, b) == static_cast<int64_t>(a) * b);
+    REQUIRE(smul32x16_wide(a, b) == static_cast<int64_t>(a) * b);
+  }
+  const int32_t ea[] = {0, 1, -1, 0xFFFF, 0x10000, -0x10000, INT32_MAX, INT32_MIN};
+  const int16_t eb[] = {0, 1, -1, INT16_MAX, INT16_MIN};
+  for (int32_t a : ea)
+    for (int16_t b : eb) CHECK(smul32x16_wide_portable(a, b) == static_cast<int64_t>(a) * b);
+}
+
 TEST_CASE("shift_right_round64 rounds half up, including near INT64 limits") {
   std::mt19937_64 rng(7);
   for (int i = 0; i < 100000; ++i) {

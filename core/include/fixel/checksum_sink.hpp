@@ -1,5 +1,8 @@
 // A line sink that hashes what it receives (tests, firmware self-checks).
-// Owns: ChecksumSink, a 32-bit FNV-1a over (y, line bytes) of every line in order.
+// Owns: ChecksumSink, a 32-bit FNV-1a over the words (y, then the line's bytes four at a
+// time, little-endian, the last word zero-padded) of every line in order. A word at a time
+// keeps the check cheap where it is part of a measured frame (firmware/bench); FNV's step is
+// a bijection for each word, so a frame that differs in one word hashes differently.
 #pragma once
 
 #include "fixel/line_sink.hpp"
@@ -18,7 +21,7 @@ class ChecksumSink final : public LineSink {
   bool complete() const noexcept { return complete_; }  // end_frame(true) after all lines
 
  private:
-  void mix(uint8_t b) noexcept { hash_ = (hash_ ^ b) * 16777619u; }
+  void mix(uint32_t w) noexcept { hash_ = (hash_ ^ w) * 16777619u; }
   FrameInfo info_{};
   uint32_t hash_ = 2166136261u;
   uint32_t lines_ = 0;

@@ -22,6 +22,14 @@ namespace fixel {
 
 // ---- exact wide products ------------------------------------------------------------------
 
+// Cortex-M0/M0+ and ARMv8-M baseline multiply 32x32->32 only (a 64-bit product is an
+// __aeabi_lmul call): there the wide products below are built from 16-bit halves.
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+inline constexpr bool kNoLongMultiply = true;
+#else
+inline constexpr bool kNoLongMultiply = false;
+#endif
+
 // a * b exactly, with four 16x16->32 multiplies: what Cortex-M0 (MULS is 32x32->32) can do
 // without a library call. Always available so that tests can compare it with the native product.
 constexpr uint64_t umul32_wide_portable(uint32_t a, uint32_t b) noexcept {
@@ -35,11 +43,7 @@ constexpr uint64_t umul32_wide_portable(uint32_t a, uint32_t b) noexcept {
 }
 
 constexpr uint64_t umul32_wide(uint32_t a, uint32_t b) noexcept {
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
-  return umul32_wide_portable(a, b);
-#else
-  return static_cast<uint64_t>(a) * b;
-#endif
+  return kNoLongMultiply ? umul32_wide_portable(a, b) : static_cast<uint64_t>(a) * b;
 }
 
 // Signed a * b exactly from the unsigned product with a two's complement correction: the
@@ -52,12 +56,19 @@ constexpr int64_t smul32_wide_portable(int32_t a, int32_t b) noexcept {
   return static_cast<int64_t>(p);
 }
 
+// a * b exactly for a 16-bit b (Q4.12 positions, Q1.15 normals): two 32-bit multiplies of
+// the halves of a (|hi b| <= 2^30, |lo b| < 2^31) on Cortex-M0, the native product elsewhere.
+constexpr int64_t smul32x16_wide_portable(int32_t a, int16_t b) noexcept {
+  const int32_t hi = a >> 16;  // arithmetic: a = hi 2^16 + lo, 0 <= lo < 2^16
+  const int32_t lo = static_cast<int32_t>(static_cast<uint32_t>(a) & 0xFFFFu);
+  return int64_t{hi * b} * 65536 + int64_t{lo * b};
+}
+constexpr int64_t smul32x16_wide(int32_t a, int16_t b) noexcept {
+  return kNoLongMultiply ? smul32x16_wide_portable(a, b) : static_cast<int64_t>(a) * b;
+}
+
 constexpr int64_t smul32_wide(int32_t a, int32_t b) noexcept {
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
-  return smul32_wide_portable(a, b);
-#else
-  return static_cast<int64_t>(a) * b;  // one SMULL / IMUL
-#endif
+  return kNoLongMultiply ? smul32_wide_portable(a, b) : static_cast<int64_t>(a) * b;  // one SMULL / IMUL
 }
 
 // 16x16->32: one MULS on every ARM core.

@@ -64,14 +64,33 @@ inline uint32_t add_sat(uint32_t a, uint32_t t) noexcept {
   const uint32_t s = a + t;
   return s < t ? 0xFFFFFFFFu : s;
 }
+// N.L as Q1.15 (rounded, at most 1.0) and one channel's diffuse + specular term, Q8.24:
+// UQ4.12 * Q1.15 = Q5.27 (< 2^31) -> Q8.24; UQ4.12 * Q0.16 = Q4.28 (< 2^32) -> Q8.24. With
+// Ip*K < 8 (make_fast_shading) each term is < 2^28.
+inline uint32_t cos_q15(int32_t cos_nl_q30) noexcept {
+  const uint32_t c15 = (static_cast<uint32_t>(cos_nl_q30) + (1u << 14)) >> 15;
+  return c15 > 32768u ? 32768u : c15;
+}
+inline uint32_t light_term(uint32_t kd, uint32_t ks, uint32_t c15, uint32_t spec_q16) noexcept {
+  return ((kd * c15 + 4u) >> 3) + ((ks * spec_q16 + 8u) >> 4);
+}
 inline void fast_add(FastAccum& a, const FastLight& l, int32_t cos_nl_q30,
                      uint32_t spec_q16) noexcept {
-  uint32_t c15 = (static_cast<uint32_t>(cos_nl_q30) + (1u << 14)) >> 15;  // Q1.15, rounded
-  if (c15 > 32768u) c15 = 32768u;
-  // UQ4.12 * Q1.15 = Q5.27 (< 2^31) -> Q8.24; UQ4.12 * Q0.16 = Q4.28 (< 2^32) -> Q8.24.
-  a.c[0] = add_sat(a.c[0], ((uint32_t{l.kd[0]} * c15 + 4u) >> 3) + ((uint32_t{l.ks[0]} * spec_q16 + 8u) >> 4));
-  a.c[1] = add_sat(a.c[1], ((uint32_t{l.kd[1]} * c15 + 4u) >> 3) + ((uint32_t{l.ks[1]} * spec_q16 + 8u) >> 4));
-  a.c[2] = add_sat(a.c[2], ((uint32_t{l.kd[2]} * c15 + 4u) >> 3) + ((uint32_t{l.ks[2]} * spec_q16 + 8u) >> 4));
+  const uint32_t c15 = cos_q15(cos_nl_q30);
+  a.c[0] = add_sat(a.c[0], light_term(l.kd[0], l.ks[0], c15, spec_q16));
+  a.c[1] = add_sat(a.c[1], light_term(l.kd[1], l.ks[1], c15, spec_q16));
+  a.c[2] = add_sat(a.c[2], light_term(l.kd[2], l.ks[2], c15, spec_q16));
+}
+// The same for the first light onto a base clamped to 2^25 (one_light_base): the sum stays
+// below 2^29, so no saturation is needed, and finish8 gives the same 8 bits as from the
+// unclamped base (every value >= 2^24 is 255).
+constexpr uint32_t one_light_base(uint32_t base) noexcept { return base > (1u << 25) ? 1u << 25 : base; }
+inline void fast_add_first(FastAccum& a, const FastLight& l, int32_t cos_nl_q30,
+                           uint32_t spec_q16) noexcept {
+  const uint32_t c15 = cos_q15(cos_nl_q30);
+  a.c[0] += light_term(l.kd[0], l.ks[0], c15, spec_q16);
+  a.c[1] += light_term(l.kd[1], l.ks[1], c15, spec_q16);
+  a.c[2] += light_term(l.kd[2], l.ks[2], c15, spec_q16);
 }
 
 inline Rgb15 fast_finish(const FastAccum& a) noexcept {

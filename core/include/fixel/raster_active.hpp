@@ -77,6 +77,8 @@ struct ActiveTriangle {
   uint8_t shading;      // Shading
   uint8_t layout;       // bits 0-1 n_left, 2-3 n_walk; bit 4 + i: walk i's edge needs E >= 1
                         // (it is not a top-left edge); bit 7: area2 < 2^31 (edge_values32)
+  uint8_t d_shift;      // Gouraud: D >> d_shift is in [2^14, 2^16] at covered pixels, or
+                        // kNoDShift (set_planes; the span loop then normalises per pixel)
   union {
     PixelRgb8 flat;       // flat colour
     Plane gouraud[4];     // Gouraud: red, green, blue numerators, denominator
@@ -86,8 +88,11 @@ struct ActiveTriangle {
 
 static_assert(sizeof(ActiveTriangle) == 136, "the RAM formula in renderer.hpp counts 136 B per entry");
 
+constexpr uint8_t kNoDShift = 0xFF;
+
 // Sets a.ox, a.oy and planes out[0 .. count) from per-vertex attributes attr[k][i] (screen
 // vertex k of s, Q.15: |attr| <= 2^15) weighted by the vertex depths (or not, `affine`).
+// With count == 4 (Gouraud: out[3] is the denominator, attr[k][3] = 2^15) also a.d_shift.
 void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3][4], int count,
                 bool affine, Plane* out) noexcept;
 
