@@ -201,6 +201,18 @@ void shade_gouraud(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t x1,
   g.init(a, x0, y);
   int32_t cs[3], ce[3];
   g.at(0, cs);
+  auto put8 = [&out](int32_t x, const int32_t c[3]) {  // + 0.5, then the 8 bits
+    auto r = [](int32_t v) { return static_cast<uint32_t>(v + 32768) >> 16; };
+    out.put(x, r(c[0]), r(c[1]), r(c[2]));
+  };
+  if (x1 - x0 <= 2) {  // S1's spans are 2.6 pixels on average: each pixel exact, no steps
+    put8(x0, cs);
+    if (x1 - x0 == 2) {
+      g.at(1, ce);
+      put8(x0 + 1, ce);
+    }
+    return;
+  }
   for (int32_t s = x0; s < x1;) {
     const bool last = x1 - s <= kGouraudSegment;
     const int32_t e = last ? x1 - 1 : s + kGouraudSegment;  // the next exact value's pixel
