@@ -51,15 +51,31 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3
     const uint32_t z = s.v[k].z_q28;
     zeta[k] = affine ? (1u << 15) - 1u : (zb > 15 ? z >> (zb - 15) : z << (15 - zb));
   }
-  for (int i = 0; i < count; ++i) {
-    int64_t v = 0, dx = 0, dy = 0;
-    for (int k = 0; k < 3; ++k) {
-      const int64_t w = (int64_t{attr[k][i]} * zeta[k]) >> t;
-      v += eo[k] * w;
-      dx += ea[k] * w;
-      dy += eb[k] * w;
+  // Plane i = sum over k of E_k(origin / per x / per y) * w_ki, w_ki = attr_ki zeta_k >> t.
+  auto fill = [&](const auto* eo_, const auto* ea_, const auto* eb_, auto weight, auto mul) {
+    for (int i = 0; i < count; ++i) {
+      int64_t v = 0, dx = 0, dy = 0;
+      for (int k = 0; k < 3; ++k) {
+        const auto w = weight(attr[k][i], zeta[k]);
+        v += mul(eo_[k], w);
+        dx += mul(ea_[k], w);
+        dy += mul(eb_[k], w);
+      }
+      out[i] = {scale_wrap(v, sh), scale_wrap(dx, sh), scale_wrap(dy, sh)};
     }
-    out[i] = {scale_wrap(v, sh), scale_wrap(dx, sh), scale_wrap(dy, sh)};
+  };
+  if (t == 0) {  // every E term below 2^31 (any on-screen triangle): 32x32->64 products
+    int32_t eo32[3], ea32[3], eb32[3];
+    for (int k = 0; k < 3; ++k) {
+      eo32[k] = static_cast<int32_t>(eo[k]);
+      ea32[k] = static_cast<int32_t>(ea[k]);
+      eb32[k] = static_cast<int32_t>(eb[k]);
+    }
+    fill(eo32, ea32, eb32, [](int32_t at, uint32_t z) { return at * static_cast<int32_t>(z); },  // < 2^30
+         [](int32_t e_, int32_t w) { return smul32_wide(e_, w); });
+  } else {
+    fill(eo, ea, eb, [t](int32_t at, uint32_t z) { return (int64_t{at} * z) >> t; },
+         [](int64_t e_, int64_t w) { return e_ * w; });
   }
   // D is affine, so over the triangle it lies between its vertex values area2 w_k / 2^sh.
   // A common shift that brings the largest into [2^15, 2^16) keeps the smallest >= 2^14 +

@@ -293,10 +293,23 @@ void collect_band(Frame& f, int32_t y0, uint32_t skip) {
   const int32_t h = f.vp.height;
   uint16_t* row = f.row_end;  // per row: count, then (after placing) one past its last entry
   for (int32_t y = y0; y < h; ++y) row[y] = 0;
-  scan_triangles(f, y0 == 0 && skip == 0, [&](uint32_t, int32_t fr) {
-    if (fr >= y0) ++row[fr];
-  });
   const uint32_t cap = f.max_pending;
+  // The first collection keeps what its counting scan finds (in order, with first rows):
+  // the active list is still empty, so its memory holds the first rows and the sorted copy,
+  // and when everything fits no second scan is needed.
+  const bool first = y0 == 0 && skip == 0;
+  uint16_t* scratch = first && size_t{4} * cap <= sizeof(ActiveTriangle) * static_cast<size_t>(f.max_act)
+                          ? reinterpret_cast<uint16_t*>(f.act)
+                          : nullptr;
+  uint32_t kept = 0;
+  scan_triangles(f, first, [&](uint32_t g, int32_t fr) {
+    if (fr < y0) return;
+    ++row[fr];
+    if (scratch != nullptr && kept < cap) {
+      f.pending[kept] = static_cast<uint16_t>(g);
+      scratch[kept++] = static_cast<uint16_t>(fr);
+    }
+  });
   row[y0] = static_cast<uint16_t>(row[y0] - skip);
   f.row_more = 0;
   uint32_t total = 0;
@@ -314,6 +327,19 @@ void collect_band(Frame& f, int32_t y0, uint32_t skip) {
     at += c;
   }
   const uint32_t limit = at;
+  if (scratch != nullptr) {
+    if (y1 == h && f.row_more == 0) {  // all of them were kept: a stable counting sort
+      uint16_t* sorted = scratch + cap;
+      for (uint32_t i = 0; i < kept; ++i) sorted[row[scratch[i]]++] = f.pending[i];
+      for (uint32_t i = 0; i < kept; ++i) f.pending[i] = sorted[i];
+    }
+    for (int i = 0; i < f.max_act; ++i) f.act[i].shading = kFreeSlot;  // the slots again
+    if (y1 == h && f.row_more == 0) {
+      f.band_begin = y0;
+      f.band_end = y1;
+      return;
+    }
+  }
   uint32_t seen = 0;  // triangles of row y0 met so far
   scan_triangles(f, false, [&](uint32_t g, int32_t fr) {
     if (fr < y0 || fr >= y1) return;

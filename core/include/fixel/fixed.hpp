@@ -32,7 +32,7 @@ inline constexpr bool kNoLongMultiply = false;
 
 // a * b exactly, with four 16x16->32 multiplies: what Cortex-M0 (MULS is 32x32->32) can do
 // without a library call. Always available so that tests can compare it with the native product.
-constexpr uint64_t umul32_wide_portable(uint32_t a, uint32_t b) noexcept {
+__attribute__((always_inline)) constexpr uint64_t umul32_wide_portable(uint32_t a, uint32_t b) noexcept {
   const uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
   const uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
   const uint32_t mid = lh + (ll >> 16);             // <= (2^16-1)^2 + 2^16-1: no overflow
