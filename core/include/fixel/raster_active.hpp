@@ -60,7 +60,7 @@ struct Plane {
 // Walks 0 .. n_left-1 bound the span on the left, n_left .. n_walk-1 on the right. A
 // triangle with a horizontal edge has n_walk = 2 and keeps that edge's constant-along-the-
 // row value in walk[2] instead (E as int64 in x | f << 32 and its row step 16B in qs).
-// The shading inputs are planes (set_planes): with zeta_k = z_k / max z (perspective; 1 when
+// The shading inputs are planes (set_planes): with zeta_k = z_k / max z to 15 bits (1 when
 // affine) and lambda_k = E_k / area2, an attribute a_k becomes sum(lambda_k zeta_k a_k), an
 // affine function of the screen position, scaled so that it is < 2^29 at covered pixels:
 //  - Gouraud: the channels' numerators sum(lambda zeta c_k) (c_k in UQ1.15) and their
