@@ -375,15 +375,14 @@ int16_t to_q15(Q2_30 v) noexcept {
   return static_cast<int16_t>(r > 32767 ? 32767 : (r < -32767 ? -32767 : r));
 }
 
-// Puts a piece into a free slot and appends it to the x order (the row sort places it).
-bool insert_active(Frame& f, const ActiveTriangle& a) noexcept {
-  if (f.n_act >= f.max_act) return false;
+// A free slot for a new entry, appended to the x order (the row sort places it). The caller
+// has checked that there is room and fills the entry in place.
+ActiveTriangle& take_slot(Frame& f) noexcept {
   int slot = f.free_hint;
   while (f.act[slot].shading != kFreeSlot) slot = slot + 1 == f.max_act ? 0 : slot + 1;
-  f.act[slot] = a;
   f.xorder[f.n_act++] = static_cast<uint8_t>(slot);
   f.free_hint = slot + 1 == f.max_act ? 0 : slot + 1;
-  return true;
+  return f.act[slot];
 }
 
 // The activation of one source triangle, split in three so that the deep frames (the clip
@@ -479,9 +478,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   // Per-source-vertex shading inputs.
   const Material& mat = *so.material;
   const LightingEnv& env = f.scene->lighting;
-  ActiveTriangle base{};
-  base.object = static_cast<uint8_t>(o);
-  base.shading = static_cast<uint8_t>(so.shading);
+  PixelRgb8 flat_colour{};
   Vec3<Q2_30> fn{};
   bool have_fn = false;
   auto face = [&]() {
@@ -512,7 +509,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
                          Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].y.raw} + eye[1].y.raw + eye[2].y.raw) / 3)),
                          Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].z.raw} + eye[1].z.raw + eye[2].z.raw) / 3))};
     const Rgb15 s = shade(mat, env, face(), c);
-    base.v.flat = {to_8bit(s.r), to_8bit(s.g), to_8bit(s.b)};
+    flat_colour = {to_8bit(s.r), to_8bit(s.g), to_8bit(s.b)};
   } else if (so.shading == Shading::gouraud) {
     for (int k = 0; k < 3; ++k) {
       const Rgb15 s = of.fast_ok ? shade_fast(of.fast, vn[k]) : shade(mat, env, vn[k], eyes()[k]);
@@ -522,14 +519,15 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     }
   }
 
-  bool dropped = false;
   for (int pi = 0; pi < n; ++pi) {
     const TrianglePiece& p = pieces[pi];
-    ActiveTriangle a = base;
+    ActiveTriangle& a = take_slot(f);  // built in place: every field is set below
+    a.object = static_cast<uint8_t>(o);
+    a.shading = static_cast<uint8_t>(so.shading);
     setup_active(a, p.s, y);
     a.order = g * 8u + static_cast<uint32_t>(pi);
     const bool identity = !clipped;
-    int32_t attr[3][4] = {};  // per screen vertex of the piece, Q.15 (set_planes)
+    int32_t attr[3][4];  // per screen vertex of the piece, Q.15 (set_planes)
     for (int k = 0; k < 3; ++k) {
       // Source weights of piece vertex k (identity unless clipped; a flipped unclipped
       // triangle has rows 1 and 2 swapped).
@@ -567,10 +565,12 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
       set_planes(a, p.s, attr, 4, f.tgt.affine, a.v.gouraud);
     } else if (so.shading == Shading::phong) {
       set_planes(a, p.s, attr, 3, f.tgt.affine, a.v.normal);
+    } else {
+      a.v.flat = flat_colour;
+      a.ox = a.oy = 0;
+      a.d_shift = kNoDShift;
     }
-    if (!insert_active(f, a)) dropped = true;
   }
-  if (dropped) ++f.st->capacity_dropped;  // cannot happen: room was checked above
 }
 
 // ---- per row -------------------------------------------------------------------------------
