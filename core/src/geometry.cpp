@@ -182,7 +182,7 @@ uint32_t depth_q28(const Viewport& vp, Q16_16 w) noexcept {
   return z < 1 ? 1u : static_cast<uint32_t>(z);
 }
 
-bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out) noexcept {
+bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out, bool with_depth) noexcept {
   const int32_t w = eye.z.raw == INT32_MIN ? INT32_MAX : -eye.z.raw;  // no overflow
   if (eye.z.raw == INT32_MIN || w < vp.near_plane.raw || w > vp.far_plane.raw) return false;
   const int64_t den = int64_t{w} << 12;  // f x / w in Q.4 = f.raw x.raw / (w.raw 2^12)
@@ -195,7 +195,7 @@ bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out) noexcept {
     return false;
   out->x_q4 = static_cast<int32_t>(sx);
   out->y_q4 = static_cast<int32_t>(sy);
-  out->z_q28 = depth_q28(vp, Q16_16::from_raw(w));
+  out->z_q28 = with_depth ? depth_q28(vp, Q16_16::from_raw(w)) : 0u;
   return true;
 }
 

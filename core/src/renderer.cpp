@@ -177,7 +177,7 @@ void project_object(Frame& f, uint16_t o) {
     ScreenVertex sv;
     const Vec3<Q16_16> e = eye_position(of.xf, mesh.positions[v]);
     // A saturated eye coordinate sends the triangle to source_pieces, which refuses it.
-    const bool ok = !saturated(e) && project(f.vp, e, &sv);
+    const bool ok = !saturated(e) && project(f.vp, e, &sv, false);  // the cache keeps x, y
     if (compact) {
       cache_y[v] = ok ? static_cast<int16_t>(sv.y_q4) : kNeedsClip;
     } else {

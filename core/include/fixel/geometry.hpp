@@ -54,7 +54,8 @@ uint32_t depth_q28(const Viewport& vp, Q16_16 w) noexcept;
 
 // Projects an eye position. Returns false when the point is not strictly usable (w outside
 // [near, far] or the screen position outside the guard band); `out` is then unspecified.
-bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out) noexcept;
+// with_depth = false leaves out->z_q28 at 0 (the renderer's xy cache: one division less).
+bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out, bool with_depth = true) noexcept;
 
 // A polygon vertex during clipping: eye position plus its weights over the source
 // triangle's three vertices (Q2.30, summing to ~1), from which attributes are interpolated.
