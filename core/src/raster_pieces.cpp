@@ -94,8 +94,6 @@ void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y, int ver
   }
   // Weight i belongs to walk i, i.e. to vertex order[i] (edge k is opposite vertex k).
   for (int i = 0; i < 3; ++i) a.z[i] = s.v[order[i]].z_q28;
-  const int64_t area = signed_area2(s.v[0], s.v[1], s.v[2]);
-  if (area < (int64_t{1} << 31)) a.layout = static_cast<uint8_t>(a.layout | 0x80);
   int32_t y0 = 0, y1 = 0;
   row_range(s, &y0, &y1);
   a.y_end = static_cast<int16_t>(y1 > 32767 ? 32767 : y1);
@@ -110,18 +108,6 @@ void edge_values(const ActiveTriangle& a, int32_t x, int64_t e[3]) noexcept {
   e[1] = nl == 2 ? edge_need(a, 1) + int64_t{w1.d} * (x - w1.x) + (w1.d - 1 - w1.f)
                  : edge_need(a, 1) + int64_t{w1.d} * (w1.x - 1 - x) + w1.f;
   e[2] = n_walk(a) == 2 ? horizontal_value(a) : edge_need(a, 2) + int64_t{w2.d} * (w2.x - 1 - x) + w2.f;
-}
-
-void edge_values32(const ActiveTriangle& a, int32_t x, uint32_t e[3]) noexcept {
-  auto u = [](int32_t v) { return static_cast<uint32_t>(v); };
-  const EdgeWalk& w0 = a.walk[0];
-  const EdgeWalk& w1 = a.walk[1];
-  const EdgeWalk& w2 = a.walk[2];
-  e[0] = u(edge_need(a, 0)) + u(w0.d) * (u(x) - u(w0.x)) + (u(w0.d) - 1u - u(w0.f));
-  e[1] = n_left(a) == 2 ? u(edge_need(a, 1)) + u(w1.d) * (u(x) - u(w1.x)) + (u(w1.d) - 1u - u(w1.f))
-                        : u(edge_need(a, 1)) + u(w1.d) * (u(w1.x) - 1u - u(x)) + u(w1.f);
-  e[2] = n_walk(a) == 2 ? static_cast<uint32_t>(static_cast<uint64_t>(horizontal_value(a)))
-                        : u(edge_need(a, 2)) + u(w2.d) * (u(w2.x) - 1u - u(x)) + u(w2.f);
 }
 
 void edge_steps(const ActiveTriangle& a, int32_t de[3]) noexcept {

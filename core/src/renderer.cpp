@@ -143,11 +143,11 @@ bool pieces_on_screen(const Viewport& vp, const TrianglePiece* p, int n, int32_t
   return any;
 }
 
-// ---- pass 1: vertices and buckets -------------------------------------------------------
+// ---- pass 1: vertices, and the scans that collect triangles by first row ---------------
 
 // A triangle with a vertex outside near/far/guard band: clipped to find its first row (or
 // that it is culled). Not inlined, so its clip buffers stay off the common path's stack.
-__attribute__((noinline)) bool bucket_clipped(Frame& f, const SceneObject& so, const ObjectFrame& of,
+__attribute__((noinline)) bool collect_clipped(Frame& f, const SceneObject& so, const ObjectFrame& of,
                                               const MeshTriangle& tri, RenderStats& st,
                                               int32_t* first_row) {
   Vec3<Q16_16> eye[3];
@@ -215,7 +215,7 @@ __attribute__((noinline)) bool first_row_slow(Frame& f, const ObjectScan& os, co
       return true;
     }
   }
-  return bucket_clipped(f, *os.so, *os.of, tri, st, first_row);
+  return collect_clipped(f, *os.so, *os.of, tri, st, first_row);
 }
 
 // First row of triangle t, or false when it is culled (or has a bad index). Every scan of

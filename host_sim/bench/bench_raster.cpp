@@ -2,7 +2,7 @@
 //  - span filling per shading mode and pixel format: one screen-filling quad at 240 x 240,
 //    so nearly all of the frame is the span loop (reported per covered pixel);
 //  - triangle setup: a grid of tiny triangles that cover about one pixel each, so the frame
-//    is dominated by the per-triangle work (bucketing, edge setup, activation; reported per
+//    is dominated by the per-triangle work (collecting, edge setup, activation; reported per
 //    triangle).
 // Wall-clock ns are machine-dependent; the deterministic counts come from callgrind
 // (host_sim/bench/run-benchmarks.sh).

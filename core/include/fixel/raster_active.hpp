@@ -76,7 +76,7 @@ struct ActiveTriangle {
   uint8_t object;       // index into Scene::objects (RendererLimits::max_objects <= 255)
   uint8_t shading;      // Shading
   uint8_t layout;       // bits 0-1 n_left, 2-3 n_walk; bit 4 + i: walk i's edge needs E >= 1
-                        // (it is not a top-left edge); bit 7: area2 < 2^31 (edge_values32)
+                        // (it is not a top-left edge)
   uint8_t d_shift;      // Gouraud: D >> d_shift is in [2^14, 2^16] at covered pixels, or
                         // kNoDShift (set_planes; the span loop then normalises per pixel)
   union {
@@ -160,11 +160,6 @@ inline void row_bounds(const ActiveTriangle& a, int32_t* lo, int32_t* hi) noexce
 
 // E of walk i at the centre of pixel x of the current row, exactly (Q.8, raster_triangle.hpp).
 void edge_values(const ActiveTriangle& a, int32_t x, int64_t e[3]) noexcept;
-// The same in 32-bit modular arithmetic, for an entry with area2 < 2^31 (small_area): at a
-// covered pixel every E is in [0, area2], so the wrapped result is the exact value. No 64-bit
-// multiply (an __aeabi_lmul call on Cortex-M0).
-inline bool small_area(const ActiveTriangle& a) noexcept { return (a.layout & 0x80) != 0; }
-void edge_values32(const ActiveTriangle& a, int32_t x, uint32_t e[3]) noexcept;
 // dE / dx per pixel (16 A) of walk i.
 void edge_steps(const ActiveTriangle& a, int32_t de[3]) noexcept;
 

@@ -77,8 +77,8 @@ struct RendererLimits {
   uint16_t max_pending = 0;
   uint16_t max_objects = 1;         // objects per scene, at most 255
   // false: 4-byte screen cache (x, y) per vertex; back faces, zero-area and off-screen
-  // triangles are culled before bucketing. true: 2 bytes (y only) per vertex; those are
-  // bucketed and culled when their first row is reached (less RAM, more CPU). The image
+  // triangles are culled when collected. true: 2 bytes (y only) per vertex; those are
+  // collected and culled when their first row is reached (less RAM, more CPU). The image
   // and the stats are the same either way.
   bool compact_cache = false;
 };
