@@ -8,10 +8,12 @@
 //  2. triangle passes: back faces, zero-area and off-screen triangles are culled; the rest
 //     are sorted by first row into the pending list, a band of rows at a time: a counting
 //     scan of the triangle list picks the longest band whose triangles fit the list, a
-//     second scan places them (so RAM does not grow with the triangle count); triangles
-//     with a flagged vertex are clipped (near, far, guard band) first;
+//     second scan places them (so RAM does not grow with the triangle count; when the first
+//     band holds every triangle the counting scan keeps them and there is no second scan);
+//     triangles with a flagged vertex are clipped (near, far, guard band) first;
 //  3. per row: triangles whose first row it is are set up into the active list (exact
-//     incremental edge walks, raster_active.hpp; depths and per-vertex colours or normals);
+//     incremental edge walks, raster_active.hpp; depths, and the colours or normals as
+//     planes);
 //     the active entries are kept sorted by span start (insertion sort, the order changes
 //     little from row to row) and swept left to right: a span that overlaps no other is
 //     visible as it is and shaded directly; where spans overlap, visibility is resolved per
@@ -28,13 +30,13 @@
 //   + max_band_lines * max_width * max_bytes_per_pixel  the band being filled
 //   + (136 + 1) * max_active                            active list (raster_active.hpp) + x order
 //   + alignment padding (< 8 per array)
-// Stack (not in ram_bytes): the deepest path is the span loop, 2.6 KiB measured on the
+// Stack (not in ram_bytes): the deepest path is the span loop, 2.4 KiB measured on the
 // micro:bit (painted stack); the clipper's buffers are in separate, non-inlined frames.
 // S1 (1106 vertices, 2208 triangles, 240 x 240 RGB565, 1 line, 48 active, 640 pending,
 // 1 object) measures 14968 bytes, 12760 with compact_cache; tests/unit/raster_ram.cpp
 // asserts <= 16384 and <= 14336 from the stats. The peak active count on S1 is 42.
 // Nothing grows with the triangle count except through max_pending, which the caller
-// picks: S1 draws 594 triangles, so 640 is one pass (two scans of the triangle list).
+// picks: S1 draws 594 triangles, so 640 is one pass (one scan of the triangle list).
 //
 // Shading, per object: flat (one colour per face, from the face normal at the centroid),
 // Gouraud (the model per vertex, colours interpolated) or Phong (normal interpolated,
