@@ -5,8 +5,6 @@
 namespace fixel {
 namespace {
 
-int bit_length(uint64_t v) noexcept { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
-uint64_t mag(int64_t v) noexcept { return v < 0 ? 0u - static_cast<uint64_t>(v) : static_cast<uint64_t>(v); }
 
 // round(v / 2^s) for s > 0, v * 2^-s modulo 2^64 for s <= 0; then modulo 2^32.
 int32_t scale_wrap(int64_t v, int s) noexcept {
@@ -32,20 +30,20 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3
   a.oy = static_cast<int16_t>(oy);
   uint32_t zmax = 1;
   for (int k = 0; k < 3; ++k) zmax = s.v[k].z_q28 > zmax ? s.v[k].z_q28 : zmax;
-  const int zb = bit_length(zmax);
+  const int zb = bit_length64(zmax);
   int64_t eo[3], ea[3], eb[3];
   uint64_t m = 0;
   for (int k = 0; k < 3; ++k) {
     ea[k] = int64_t{e.e[k].a} * 16;
     eb[k] = int64_t{e.e[k].b} * 16;
     eo[k] = e.e[k].at(pixel_centre_q4(ox), pixel_centre_q4(oy));
-    const uint64_t mk[3] = {mag(eo[k]), mag(ea[k]), mag(eb[k])};
+    const uint64_t mk[3] = {magnitude64(eo[k]), magnitude64(ea[k]), magnitude64(eb[k])};
     for (const uint64_t v : mk) m = v > m ? v : m;
   }
   const int64_t area = eo[0] + eo[1] + eo[2];  // sum of the edge functions, everywhere
-  const int bm = bit_length(m);
+  const int bm = bit_length64(m);
   const int t = bm > 31 ? bm - 31 : 0;
-  const int sh = bit_length(mag(area)) + 1 - t;
+  const int sh = bit_length64(magnitude64(area)) + 1 - t;
   uint32_t zeta[3];
   for (int k = 0; k < 3; ++k) {
     const uint32_t z = s.v[k].z_q28;
@@ -88,7 +86,7 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3
       dmin = dk < dmin ? dk : dmin;
       dmax = dk > dmax ? dk : dmax;
     }
-    const int gs = bit_length(static_cast<uint64_t>(dmax)) - 16;
+    const int gs = bit_length64(static_cast<uint64_t>(dmax)) - 16;
     if (gs >= 0 && gs < 31 && (dmin >> gs) >= (1 << 14) + (1 << 8)) a.d_shift = static_cast<uint8_t>(gs);
   }
 }

@@ -6,7 +6,6 @@
 namespace fixel {
 namespace {
 
-constexpr int64_t abs64(int64_t v) noexcept { return v < 0 ? -v : v; }
 
 
 // Pixel stores into the line: every 16-bit pixel of a line is 2-byte aligned (lines start
@@ -181,13 +180,19 @@ struct GouraudEval {
 
 // (e - s) / n rounded toward zero, approximately and without a division (n <= 16): the
 // linear steps between two exact colours. |e - s| <= 255 << 16, so the product fits 32 bits.
-constexpr uint32_t kRcp16[17] = {0, 65536, 32768, 21845, 16384, 13107, 10922, 9362, 8192,
-                                 7281, 6553, 5957, 5461, 5041, 4681, 4369, 4096};
-static_assert(kGouraudSegment == 16, "kRcp16 covers segments of up to 16 steps");
+struct Rcp16 {
+  uint32_t v[kGouraudSegment + 1];  // floor(2^16 / n); v[0] unused
+};
+constexpr Rcp16 make_rcp16() noexcept {
+  Rcp16 t{};
+  for (uint32_t n = 1; n <= static_cast<uint32_t>(kGouraudSegment); ++n) t.v[n] = 65536u / n;
+  return t;
+}
+constexpr Rcp16 kRcp16 = make_rcp16();
 inline int32_t step_toward_zero(int32_t s, int32_t e, int32_t n) noexcept {
   const int32_t diff = e - s;
   const uint32_t m = diff < 0 ? 0u - static_cast<uint32_t>(diff) : static_cast<uint32_t>(diff);
-  const int32_t q = static_cast<int32_t>(((m >> 8) * kRcp16[n]) >> 8);  // <= |diff| / n
+  const int32_t q = static_cast<int32_t>(((m >> 8) * kRcp16.v[n]) >> 8);  // <= |diff| / n
   return diff < 0 ? -q : q;
 }
 

@@ -37,11 +37,7 @@ void row_range(const ScreenTriangle& t, int32_t* y_begin, int32_t* y_end) noexce
     if (t.v[i].y_q4 < lo) lo = t.v[i].y_q4;
     if (t.v[i].y_q4 > hi) hi = t.v[i].y_q4;
   }
-  // Row y is sampled at 16y + 8: first row with 16y + 8 >= lo, last with 16y + 8 <= hi.
-  // ceil((lo - 8) / 16) and floor((hi - 8) / 16) as arithmetic shifts (|y| < 2^15, so
-  // nothing overflows; GCC and Clang shift signed values arithmetically).
-  *y_begin = (lo + 7) >> 4;
-  *y_end = ((hi - 8) >> 4) + 1;
+  centres_in(lo, hi, y_begin, y_end);  // rows sampled at 16y + 8
 }
 
 }  // namespace fixel

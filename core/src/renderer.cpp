@@ -89,11 +89,20 @@ bool indices_ok(const Mesh& m, const MeshTriangle& t) noexcept {
   return t.v[0] < m.vertex_count && t.v[1] < m.vertex_count && t.v[2] < m.vertex_count;
 }
 
-// Pixels [x0, x1] of a Q.4 range [lo, hi] whose centres lie inside, clipped to [0, n).
-bool centres_inside(int32_t lo, int32_t hi, int32_t n) noexcept {
-  const int64_t first = ceil_div(int64_t{lo} - 8, 16);
-  const int64_t last = floor_div(int64_t{hi} - 8, 16);
-  return first <= last && last >= 0 && first < n;
+// Does a triangle's bounding box (Q.4) contain a pixel centre on screen, in some column and
+// row? *y0 is its first row (not clamped).
+bool box_on_screen(const Viewport& vp, const ScreenVertex v[3], int32_t* y0) noexcept {
+  int32_t xlo = v[0].x_q4, xhi = xlo, ylo = v[0].y_q4, yhi = ylo;
+  for (int k = 1; k < 3; ++k) {
+    xlo = v[k].x_q4 < xlo ? v[k].x_q4 : xlo;
+    xhi = v[k].x_q4 > xhi ? v[k].x_q4 : xhi;
+    ylo = v[k].y_q4 < ylo ? v[k].y_q4 : ylo;
+    yhi = v[k].y_q4 > yhi ? v[k].y_q4 : yhi;
+  }
+  int32_t c0 = 0, c1 = 0, y1 = 0;
+  centres_in(xlo, xhi, &c0, &c1);
+  centres_in(ylo, yhi, y0, &y1);
+  return c0 < c1 && c1 > 0 && c0 < vp.width && *y0 < y1 && y1 > 0 && *y0 < vp.height;
 }
 
 // An eye coordinate at the int32 limit: beyond the safe range (|eye| < 2^15, geometry.hpp).
@@ -128,14 +137,8 @@ bool pieces_on_screen(const Viewport& vp, const TrianglePiece* p, int n, int32_t
   bool any = false;
   int32_t best = INT32_MAX;
   for (int i = 0; i < n; ++i) {
-    int32_t xlo = p[i].s.v[0].x_q4, xhi = xlo;
-    for (int k = 1; k < 3; ++k) {
-      if (p[i].s.v[k].x_q4 < xlo) xlo = p[i].s.v[k].x_q4;
-      if (p[i].s.v[k].x_q4 > xhi) xhi = p[i].s.v[k].x_q4;
-    }
-    int32_t y0 = 0, y1 = 0;
-    row_range(p[i].s, &y0, &y1);
-    if (!centres_inside(xlo, xhi, vp.width) || y1 <= 0 || y0 >= vp.height || y0 >= y1) continue;
+    int32_t y0 = 0;
+    if (!box_on_screen(vp, p[i].s.v, &y0)) continue;
     any = true;
     if (y0 < best) best = y0;
   }
@@ -189,7 +192,6 @@ void project_object(Frame& f, uint16_t o) {
 
 // What a scan of one object's triangles reads, hoisted out of the triangle loop.
 struct ObjectScan {
-  uint16_t object;
   const SceneObject* so;
   const ObjectFrame* of;
   const CachedVertex* cache;  // null in compact mode
@@ -236,8 +238,8 @@ __attribute__((always_inline)) inline bool first_row_of(Frame& f, const ObjectSc
   if (c0.x_q4 == kNeedsClip || c1.x_q4 == kNeedsClip || c2.x_q4 == kNeedsClip)
     return first_row_slow(f, os, tri, st, first_row);
   // Same integers make_pieces would see: the cache holds the snapped projections.
-  const int64_t area = int64_t{c1.x_q4 - c0.x_q4} * (c2.y_q4 - c0.y_q4) -
-                       int64_t{c2.x_q4 - c0.x_q4} * (c1.y_q4 - c0.y_q4);
+  const ScreenVertex sv[3] = {{c0.x_q4, c0.y_q4, 0}, {c1.x_q4, c1.y_q4, 0}, {c2.x_q4, c2.y_q4, 0}};
+  const int64_t area = signed_area2(sv[0], sv[1], sv[2]);
   if (area == 0) {
     ++st.degenerate;
     ++st.triangles_culled;
@@ -247,23 +249,12 @@ __attribute__((always_inline)) inline bool first_row_of(Frame& f, const ObjectSc
     ++st.triangles_culled;
     return false;
   }
-  // pieces_on_screen for one unclipped triangle, with shifts for the divisions by 16.
-  int32_t xlo = c0.x_q4, xhi = c0.x_q4, ylo = c0.y_q4, yhi = c0.y_q4;
-  const CachedVertex* rest[2] = {&c1, &c2};
-  for (const CachedVertex* c : rest) {
-    xlo = c->x_q4 < xlo ? c->x_q4 : xlo;
-    xhi = c->x_q4 > xhi ? c->x_q4 : xhi;
-    ylo = c->y_q4 < ylo ? c->y_q4 : ylo;
-    yhi = c->y_q4 > yhi ? c->y_q4 : yhi;
-  }
-  const int32_t col0 = (xlo + 7) >> 4, col1 = (xhi - 8) >> 4;  // centres inside, as row_range
-  const int32_t row0 = (ylo + 7) >> 4, row_end = ((yhi - 8) >> 4) + 1;
-  if (col0 > col1 || col1 < 0 || col0 >= f.vp.width || row_end <= 0 || row0 >= f.vp.height ||
-      row0 >= row_end) {
+  // pieces_on_screen for one unclipped triangle, without building a piece.
+  if (!box_on_screen(f.vp, sv, first_row)) {
     ++st.triangles_culled;
     return false;
   }
-  *first_row = row0 < 0 ? 0 : row0;
+  if (*first_row < 0) *first_row = 0;
   return true;
 }
 
@@ -274,7 +265,7 @@ void scan_triangles(Frame& f, bool count, Fn fn) {
   RenderStats& st = count ? *f.st : f.uncounted;
   for (uint16_t o = 0; o < f.scene->object_count; ++o) {
     const ObjectFrame& of = f.obj[o];
-    const ObjectScan os{o, &f.scene->objects[o], &of, f.cache != nullptr ? f.cache + of.vbase : nullptr,
+    const ObjectScan os{&f.scene->objects[o], &of, f.cache != nullptr ? f.cache + of.vbase : nullptr,
                         f.cache_y != nullptr ? f.cache_y + of.vbase : nullptr};
     const uint32_t n = os.so->mesh->triangle_count;
     for (uint32_t t = 0; t < n; ++t) {
@@ -327,19 +318,17 @@ void collect_band(Frame& f, int32_t y0, uint32_t skip) {
     at += c;
   }
   const uint32_t limit = at;
-  if (scratch != nullptr) {
-    if (y1 == h && f.row_more == 0) {  // all of them were kept: a stable counting sort
-      uint16_t* sorted = scratch + cap;
-      for (uint32_t i = 0; i < kept; ++i) sorted[row[scratch[i]]++] = f.pending[i];
-      for (uint32_t i = 0; i < kept; ++i) f.pending[i] = sorted[i];
-    }
-    for (int i = 0; i < f.max_act; ++i) f.act[i].shading = kFreeSlot;  // the slots again
-    if (y1 == h && f.row_more == 0) {
-      f.band_begin = y0;
-      f.band_end = y1;
-      return;
-    }
+  f.band_begin = y0;
+  f.band_end = y1;
+  const bool all_kept = scratch != nullptr && y1 == h && f.row_more == 0;
+  if (all_kept) {  // a stable counting sort of what the counting scan kept
+    uint16_t* sorted = scratch + cap;
+    for (uint32_t i = 0; i < kept; ++i) sorted[row[scratch[i]]++] = f.pending[i];
+    for (uint32_t i = 0; i < kept; ++i) f.pending[i] = sorted[i];
   }
+  if (scratch != nullptr)
+    for (int i = 0; i < f.max_act; ++i) f.act[i].shading = kFreeSlot;  // the slots again
+  if (all_kept) return;
   uint32_t seen = 0;  // triangles of row y0 met so far
   scan_triangles(f, false, [&](uint32_t g, int32_t fr) {
     if (fr < y0 || fr >= y1) return;
@@ -347,8 +336,6 @@ void collect_band(Frame& f, int32_t y0, uint32_t skip) {
     // The counts are exact, so only a part of row y0 (then the only row) reaches the limit.
     if (row[fr] < limit) f.pending[row[fr]++] = static_cast<uint16_t>(g);
   });
-  f.band_begin = y0;
-  f.band_end = y1;
 }
 
 // ---- activation --------------------------------------------------------------------------
@@ -629,7 +616,9 @@ struct RowShader {
   void span(uint8_t slot, int32_t x0, int32_t x1) noexcept {
     const ActiveTriangle& a = f.act[slot];
     covered += static_cast<uint32_t>(x1 - x0);
-    if (a.shading == static_cast<uint8_t>(Shading::flat)) {  // no span context needed
+    // Flat runs are filled here, not through shade_span's flat case: the call and its
+    // dispatch cost S1-flat about 11 instructions a covered pixel (callgrind).
+    if (a.shading == static_cast<uint8_t>(Shading::flat)) {
       fill_run(f.tgt.format, f.tgt.dither, a.v.flat, y, x0, x1, line);
       shaded += static_cast<uint32_t>(x1 - x0);
       return;

@@ -33,6 +33,26 @@ ScreenTriangle random_triangle(std::mt19937& rng, double ratio) {
   }
 }
 
+// Calls fn(x, y, lambda) at every covered pixel of t (row_span's fill rule), with the exact
+// screen barycentrics lambda_k = E_k / area2.
+template <class Fn>
+void for_each_covered(const ScreenTriangle& t, Fn fn) {
+  const TriangleEdges e = make_edges(t);
+  const double area = static_cast<double>(signed_area2(t.v[0], t.v[1], t.v[2]));
+  int32_t y0 = 0, y1 = 0;
+  row_range(t, &y0, &y1);
+  for (int32_t y = y0; y < y1; ++y) {
+    int32_t xb = 0, xe = 0;
+    if (!row_span(e, y, -4096, 4096, &xb, &xe)) continue;
+    for (int32_t x = xb; x < xe; ++x) {
+      double lambda[3];
+      for (int k = 0; k < 3; ++k)
+        lambda[k] = static_cast<double>(e.e[k].at(pixel_centre_q4(x), pixel_centre_q4(y))) / area;
+      fn(x, y, lambda);
+    }
+  }
+}
+
 double plane_value(const Plane& p, const ActiveTriangle& a, int32_t x, int32_t y) {
   return static_cast<int32_t>(plane_at(p, a, x, y));
 }
@@ -60,36 +80,27 @@ TEST_CASE("Gouraud planes: N / D is the perspective-correct colour at covered pi
     set_planes(a, t, attr, 4, affine, a.v.gouraud);
     ++entries;
     if (a.d_shift != kNoDShift) ++shifted;
-    const TriangleEdges e = make_edges(t);
-    const double area = static_cast<double>(signed_area2(t.v[0], t.v[1], t.v[2]));
-    int32_t y0 = 0, y1 = 0;
-    row_range(t, &y0, &y1);
-    for (int32_t y = y0; y < y1; ++y) {
-      int32_t xb = 0, xe = 0;
-      if (!row_span(e, y, -4096, 4096, &xb, &xe)) continue;
-      for (int32_t x = xb; x < xe; ++x) {
-        double num[3] = {0, 0, 0}, den = 0;
-        for (int k = 0; k < 3; ++k) {
-          const double lambda = static_cast<double>(e.e[k].at(pixel_centre_q4(x), pixel_centre_q4(y))) / area;
-          const double zeta = affine ? 1.0 : static_cast<double>(t.v[k].z_q28);
-          den += lambda * zeta;
-          for (int c = 0; c < 3; ++c) num[c] += lambda * zeta * attr[k][c];
-        }
-        const double d = plane_value(a.v.gouraud[3], a, x, y);
-        REQUIRE(d > 0);
-        if (a.d_shift != kNoDShift) {
-          const double dd = std::ldexp(d, -a.d_shift);
-          REQUIRE(dd >= 16383.0);
-          REQUIRE(dd <= 65536.0);
-        }
-        for (int c = 0; c < 3; ++c) {
-          const double got = plane_value(a.v.gouraud[c], a, x, y) / d * 255.0;  // D carries the 1.0
-          const double want = num[c] / den * 255.0 / 32768.0;
-          worst[spread] = std::max(worst[spread], std::abs(got - want));
-        }
-        ++pixels;
+    for_each_covered(t, [&](int32_t x, int32_t y, const double lambda[3]) {
+      double num[3] = {0, 0, 0}, den = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double zeta = affine ? 1.0 : static_cast<double>(t.v[k].z_q28);
+        den += lambda[k] * zeta;
+        for (int c = 0; c < 3; ++c) num[c] += lambda[k] * zeta * attr[k][c];
       }
-    }
+      const double d = plane_value(a.v.gouraud[3], a, x, y);
+      REQUIRE(d > 0);
+      if (a.d_shift != kNoDShift) {
+        const double dd = std::ldexp(d, -a.d_shift);
+        REQUIRE(dd >= 16383.0);
+        REQUIRE(dd <= 65536.0);
+      }
+      for (int c = 0; c < 3; ++c) {
+        const double got = plane_value(a.v.gouraud[c], a, x, y) / d * 255.0;  // D carries the 1.0
+        const double want = num[c] / den * 255.0 / 32768.0;
+        worst[spread] = std::max(worst[spread], std::abs(got - want));
+      }
+      ++pixels;
+    });
   }
   INFO("pixels " << pixels << " worst colour error (8-bit levels) " << worst[0] << " / " << worst[1]
                  << " entries with a D shift " << shifted << " of " << entries);
@@ -101,7 +112,6 @@ TEST_CASE("Gouraud planes: N / D is the perspective-correct colour at covered pi
 
 TEST_CASE("Phong planes: the normal's direction is the perspective-correct interpolation") {
   std::mt19937 rng(57);
-  std::uniform_int_distribution<int32_t> comp(-32767, 32767);
   double worst = 0;
   long pixels = 0;
   for (int n = 0; n < 2000; ++n) {
@@ -114,36 +124,24 @@ TEST_CASE("Phong planes: the normal's direction is the perspective-correct inter
       v[1] = static_cast<int32_t>(32767 * std::sin(th) * std::sin(ph));
       v[2] = static_cast<int32_t>(32767 * std::cos(th));
     }
-    (void)comp;
     ActiveTriangle a{};
     set_planes(a, t, attr, 3, false, a.v.normal);
-    const TriangleEdges e = make_edges(t);
-    const double area = static_cast<double>(signed_area2(t.v[0], t.v[1], t.v[2]));
-    int32_t y0 = 0, y1 = 0;
-    row_range(t, &y0, &y1);
-    for (int32_t y = y0; y < y1; ++y) {
-      int32_t xb = 0, xe = 0;
-      if (!row_span(e, y, -4096, 4096, &xb, &xe)) continue;
-      for (int32_t x = xb; x < xe; ++x) {
-        double want[3] = {0, 0, 0}, got[3];
-        for (int k = 0; k < 3; ++k) {
-          const double w = static_cast<double>(e.e[k].at(pixel_centre_q4(x), pixel_centre_q4(y))) / area *
-                           static_cast<double>(t.v[k].z_q28);
-          for (int c = 0; c < 3; ++c) want[c] += w * attr[k][c];
-        }
-        double lw = 0, lg = 0, dot = 0;
-        for (int c = 0; c < 3; ++c) {
-          got[c] = plane_value(a.v.normal[c], a, x, y);
-          REQUIRE(std::abs(got[c]) < std::ldexp(1.0, 29));
-          lw += want[c] * want[c];
-          lg += got[c] * got[c];
-          dot += want[c] * got[c];
-        }
-        const double cosang = dot / std::sqrt(lw * lg);
-        worst = std::max(worst, 1.0 - std::min(1.0, cosang));
-        ++pixels;
+    for_each_covered(t, [&](int32_t x, int32_t y, const double lambda[3]) {
+      double want[3] = {0, 0, 0}, got[3];
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c) want[c] += lambda[k] * static_cast<double>(t.v[k].z_q28) * attr[k][c];
+      double lw = 0, lg = 0, dot = 0;
+      for (int c = 0; c < 3; ++c) {
+        got[c] = plane_value(a.v.normal[c], a, x, y);
+        REQUIRE(std::abs(got[c]) < std::ldexp(1.0, 29));
+        lw += want[c] * want[c];
+        lg += got[c] * got[c];
+        dot += want[c] * got[c];
       }
-    }
+      const double cosang = dot / std::sqrt(lw * lg);
+      worst = std::max(worst, 1.0 - std::min(1.0, cosang));
+      ++pixels;
+    });
   }
   INFO("pixels " << pixels << " worst 1 - cos(angle) " << worst);
   CHECK(pixels > 100000);

@@ -20,6 +20,14 @@
 
 namespace fixel {
 
+// ---- bits and magnitudes -------------------------------------------------------------------
+
+// Bits needed for v (0 for 0), and |v| as unsigned (also for INT64_MIN).
+constexpr int bit_length64(uint64_t v) noexcept { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
+constexpr uint64_t magnitude64(int64_t v) noexcept {
+  return v < 0 ? 0u - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
+}
+
 // ---- exact wide products ------------------------------------------------------------------
 
 // Cortex-M0/M0+ and ARMv8-M baseline multiply 32x32->32 only (a 64-bit product is an

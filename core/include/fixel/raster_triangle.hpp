@@ -80,6 +80,13 @@ constexpr int64_t ceil_div(int64_t n, int64_t d) noexcept { return -floor_div(-n
 bool row_span(const TriangleEdges& t, int32_t y, int32_t x_min, int32_t x_max, int32_t* x_begin,
               int32_t* x_end) noexcept;
 
+// The pixel indices whose centres 16i + 8 lie in [lo, hi] (Q.4): [*first, *end). Shifts for
+// the divisions by 16 (|lo|, |hi| < 2^15; GCC and Clang shift signed values arithmetically).
+constexpr void centres_in(int32_t lo, int32_t hi, int32_t* first, int32_t* end) noexcept {
+  *first = (lo + 7) >> 4;      // ceil((lo - 8) / 16)
+  *end = ((hi - 8) >> 4) + 1;  // floor((hi - 8) / 16) + 1
+}
+
 // The rows a triangle can cover: [*y_begin, *y_end) (conservative bound from the
 // vertices: ceil(ymin - 0.5) .. ceil(ymax - 0.5)); row_span decides each row exactly.
 void row_range(const ScreenTriangle& t, int32_t* y_begin, int32_t* y_end) noexcept;
