@@ -57,4 +57,11 @@ bool render(LineSink& sink, PixelFormat f, RenderStats* stats) {
   return ok;
 }
 
+bool render_to_memory(PixelFormat f, std::vector<uint8_t>* out, RenderStats* stats) {
+  const size_t stride = line_bytes(f, width());
+  out->assign(stride * height(), 0);
+  FramebufferSink sink(out->data(), width(), height(), f, stride);
+  return render(sink, f, stats) && sink.done();
+}
+
 }  // namespace fixel::boards::fbscene

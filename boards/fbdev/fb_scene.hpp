@@ -9,6 +9,7 @@
 // frame buffer, so both sides run the same core call on the same input.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "fixel/line_sink.hpp"
 #include "fixel/render_stats.hpp"
@@ -31,5 +32,9 @@ RenderTarget target(PixelFormat f);
 // One frame into `sink` with a Renderer whose arena is Renderer::arena_bytes(limits()).
 // True when every line was delivered; *stats (if not null) holds the render statistics.
 bool render(LineSink& sink, PixelFormat f, RenderStats* stats);
+
+// The same frame into memory (line_bytes(f, width()) per line): what the host compares the
+// frame buffer with. True when the render and the sink both completed.
+bool render_to_memory(PixelFormat f, std::vector<uint8_t>* out, RenderStats* stats);
 
 }  // namespace fixel::boards::fbscene

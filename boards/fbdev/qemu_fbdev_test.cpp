@@ -120,11 +120,7 @@ bool monitor(const std::string& sock, const std::string& cmd) {
 
 // The host's render of the scene fixel-fbdev-demo draws: the same call, into memory.
 bool expected_frame(std::vector<uint8_t>* out, RenderStats* st) {
-  const uint16_t w = boards::fbscene::width(), h = boards::fbscene::height();
-  const size_t stride = line_bytes(PixelFormat::rgb565_le, w);
-  out->assign(stride * h, 0);
-  FramebufferSink sink(out->data(), w, h, PixelFormat::rgb565_le, stride);
-  return boards::fbscene::render(sink, PixelFormat::rgb565_le, st) && sink.done();
+  return boards::fbscene::render_to_memory(PixelFormat::rgb565_le, out, st);
 }
 
 }  // namespace

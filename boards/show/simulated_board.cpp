@@ -247,11 +247,12 @@ class FbBoard final : public SimulatedBoard {
 
 }  // namespace
 
+bool has_simulated_path(const BoardDesc& d) { return d.transport.rfind("mcu-", 0) != 0 || d.panel == "ssd0323"; }
+
 std::unique_ptr<SimulatedBoard> make_simulated_board(const BoardDesc& d) {
-  if (d.transport.rfind("mcu-", 0) == 0) {
-    if (d.panel == "ssd0323") return std::make_unique<SpiBoard<Ssd0323Sim, display::Ssd0323Panel>>(d, new Ssd0323Sim);
+  if (!has_simulated_path(d))
     throw BoardError("board '" + d.name + "' is firmware-only (" + d.transport + "); see firmware/README.md");
-  }
+  if (d.transport.rfind("mcu-", 0) == 0) return std::make_unique<SpiBoard<Ssd0323Sim, display::Ssd0323Panel>>(d, new Ssd0323Sim);
   if (d.transport == "gud") return std::make_unique<GudBoard>(d);
   if (d.transport == "fbdev") return std::make_unique<FbBoard>(d);
   if (d.panel == "ssd1351-128x128") return std::make_unique<SpiBoard<Ssd1351Sim, display::Ssd1351Panel>>(d, new Ssd1351Sim, d.rotation, uint16_t(128));

@@ -31,7 +31,11 @@ class SimulatedBoard {
   virtual uint64_t wire_bytes() const = 0;
 };
 
-// Throws BoardError when the board has no simulated path (MCU-only boards).
+// False for the boards that only firmware drives (MCU transports other than the lm3s6965evb's
+// SSD0323, which has a device simulator).
+bool has_simulated_path(const BoardDesc& d);
+
+// Throws BoardError when the board has no simulated path (has_simulated_path is false).
 std::unique_ptr<SimulatedBoard> make_simulated_board(const BoardDesc& d);
 
 }  // namespace fixel::boards

@@ -23,17 +23,11 @@
 namespace fixel::host {
 namespace {
 
-// The boards of the table that have a simulated path, by name; the builder
-// itself decides (it throws BoardError for firmware-only boards).
+// The boards of the table that have a simulated path, by name (without building any).
 std::vector<std::string> simulated_names(const std::map<std::string, boards::BoardDesc>& table) {
   std::vector<std::string> names;
-  for (const auto& [name, d] : table) {
-    try {
-      boards::make_simulated_board(d);
-      names.push_back(name);
-    } catch (const boards::BoardError&) {
-    }
-  }
+  for (const auto& [name, d] : table)
+    if (boards::has_simulated_path(d)) names.push_back(name);
   return names;
 }
 

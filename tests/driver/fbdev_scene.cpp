@@ -21,11 +21,8 @@ using namespace fixel::boards;
 namespace {
 
 std::vector<uint8_t> memory_render(PixelFormat f, RenderStats* st) {
-  const size_t stride = line_bytes(f, fbscene::width());
-  std::vector<uint8_t> px(stride * fbscene::height(), 0);
-  FramebufferSink sink(px.data(), fbscene::width(), fbscene::height(), f, stride);
-  REQUIRE(fbscene::render(sink, f, st));
-  REQUIRE(sink.done());
+  std::vector<uint8_t> px;
+  REQUIRE(fbscene::render_to_memory(f, &px, st));
   return px;
 }
 

@@ -11,6 +11,7 @@
 #include "common/board_desc.hpp"
 #include "cli_support.hpp"
 #include "fixel_catch.hpp"
+#include "show/simulated_board.hpp"
 #include "src/cli_app.hpp"
 
 namespace fs = std::filesystem;
@@ -35,7 +36,7 @@ TEST_CASE("panel: every board of boards.json with a simulated path shows the dir
   const fs::path out = fresh_dir("all");
   int run = 0;
   for (const auto& [name, d] : table) {
-    if (d.transport.rfind("mcu-", 0) == 0 && d.panel != "ssd0323") continue;  // firmware-only
+    if (!fixel::boards::has_simulated_path(d)) continue;  // firmware-only
     INFO("board " << name);
     const Run r = cli({"panel", "--scene", kS1, "--board", name, "--out",
                        (out / (name + ".png")).string(), "--json"});

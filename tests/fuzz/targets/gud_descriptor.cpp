@@ -157,7 +157,7 @@ FIXEL_FUZZ_TARGET(gud_descriptor) {
     FUZZ_CHECK(gud_display.format() == PixelFormat::rgb565_le || gud_display.format() == PixelFormat::xrgb8888,
                "a format fixel does not render");
     FUZZ_CHECK(w <= cfg.max_width && h <= cfg.max_height &&
-                   uint64_t{w} * h * (gud_display.format() == PixelFormat::xrgb8888 ? 4u : 2u) <= cfg.max_frame_bytes,
+                   uint64_t{w} * h * gud::format_bytes(gud_display.gud_format()) <= cfg.max_frame_bytes,
                "initialised with a mode beyond GudConfig's limits");
     dev.mode_w = w;
     dev.mode_h = h;
