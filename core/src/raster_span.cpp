@@ -132,49 +132,60 @@ struct WriterAny {
 // N_c keeps 16 bits of D's scale, the reciprocal 16: within 0.01/255 of N_c / D. Colours
 // come out as 8-bit values with 16 fraction bits in [0, 255 << 16].
 struct GouraudEval {
-  uint32_t n[4];  // N_r, N_g, N_b, D at x0
-  uint32_t d[4];  // their steps per pixel
-  int gs;         // the entry's d_shift
+  uint32_t nr, ng, nb, nd;  // N_r, N_g, N_b, D at x0 (modulo 2^32)
+  uint32_t dr, dg, db, dd;  // their steps per pixel
+  int gs;                   // the entry's d_shift
 
   void init(const ActiveTriangle& t, int32_t x0, int32_t y) noexcept {
-    for (int i = 0; i < 4; ++i) {
-      n[i] = plane_at(t.v.gouraud[i], t, x0, y);
-      d[i] = static_cast<uint32_t>(t.v.gouraud[i].dx);
-    }
+    const Plane* p = t.v.gouraud;
+    nr = plane_at(p[0], t, x0, y);
+    ng = plane_at(p[1], t, x0, y);
+    nb = plane_at(p[2], t, x0, y);
+    nd = plane_at(p[3], t, x0, y);
+    dr = static_cast<uint32_t>(p[0].dx);
+    dg = static_cast<uint32_t>(p[1].dx);
+    db = static_cast<uint32_t>(p[2].dx);
+    dd = static_cast<uint32_t>(p[3].dx);
     gs = t.d_shift;
+  }
+
+  // One channel from its numerator n and the reciprocal r of D, both scaled by 2^-shr 2^shl.
+  template <bool kShiftLeft>
+  static int32_t channel(uint32_t n, int shr, int shl, uint32_t r) noexcept {
+    if (static_cast<int32_t>(n) < 0) return 0;  // N_c in [0, D] at covered pixels
+    const uint32_t nn = kShiftLeft ? (n >> shr) << shl : n >> shr;
+    // nn r <= 2^31 + a little (the fraction N / D in Q.31); >> 15 then * 255: 8 bits + 16
+    // fraction bits (modular where N exceeds D, which only a degenerate entry does).
+    const uint32_t v = ((nn * r) >> 15) * 255u;
+    return static_cast<int32_t>(v > (255u << 16) ? 255u << 16 : v);
   }
 
   // The colour dx pixels right of x0.
   void at(int32_t dx, int32_t out[3]) const noexcept {
     const uint32_t u = static_cast<uint32_t>(dx);
-    const int32_t den = static_cast<int32_t>(n[3] + d[3] * u);
+    const int32_t den = static_cast<int32_t>(nd + dd * u);
     if (den <= 0) {  // cannot happen at a covered pixel (D > 0 there); keeps the maths defined
       out[0] = out[1] = out[2] = 0;
       return;
     }
-    uint32_t dd = static_cast<uint32_t>(den);
-    int shr = gs, shl = 0;  // N_c and D scale by 2^-shr 2^shl
-    uint32_t r = 0;
+    uint32_t q = static_cast<uint32_t>(den);
+    // Written out per channel: -O2 does not unroll a 3-trip loop over arrays.
     if (gs != kNoDShift) {  // the entry's common shift: D >> gs in [2^14, 2^16]
-      dd >>= gs;
-      dd = dd > 0xFFFFu ? 0xFFFFu : (dd < (1u << 14) ? 1u << 14 : dd);
-      r = dd >= (1u << 15) ? recip31(dd) : recip31(dd << 1) << 1;  // (2^15, 2^17]
-    } else {
-      const int sh = 16 - __builtin_clz(dd);  // bits(D) - 16
-      shr = sh > 0 ? sh : 0;
-      shl = sh < 0 ? -sh : 0;
-      dd = (dd >> shr) << shl;  // [2^15, 2^16)
-      r = recip31(dd);          // (2^15, 2^16]
+      q >>= gs;
+      q = q > 0xFFFFu ? 0xFFFFu : (q < (1u << 14) ? 1u << 14 : q);
+      const uint32_t r = q >= (1u << 15) ? recip31(q) : recip31(q << 1) << 1;  // (2^15, 2^17]
+      out[0] = channel<false>(nr + dr * u, gs, 0, r);
+      out[1] = channel<false>(ng + dg * u, gs, 0, r);
+      out[2] = channel<false>(nb + db * u, gs, 0, r);
+      return;
     }
-    for (int c = 0; c < 3; ++c) {
-      int32_t num = static_cast<int32_t>(n[c] + d[c] * u);
-      num = num < 0 ? 0 : num;  // N_c in [0, D] at covered pixels
-      const uint32_t nn = (static_cast<uint32_t>(num) >> shr) << shl;
-      // nn r <= 2^31 + a little (the fraction N / D in Q.31); >> 15 then * 255: 8 bits + 16
-      // fraction bits (modular where N exceeds D, which only a degenerate entry does).
-      const uint32_t v = ((nn * r) >> 15) * 255u;
-      out[c] = static_cast<int32_t>(v > (255u << 16) ? 255u << 16 : v);
-    }
+    const int sh = 16 - __builtin_clz(q);  // bits(D) - 16
+    const int shr = sh > 0 ? sh : 0, shl = sh < 0 ? -sh : 0;
+    q = (q >> shr) << shl;          // [2^15, 2^16)
+    const uint32_t r = recip31(q);  // (2^15, 2^16]
+    out[0] = channel<true>(nr + dr * u, shr, shl, r);
+    out[1] = channel<true>(ng + dg * u, shr, shl, r);
+    out[2] = channel<true>(nb + db * u, shr, shl, r);
   }
 };
 
@@ -434,18 +445,6 @@ void shade_phong_general(const SpanContext& c, const ActiveTriangle& a, int32_t 
 
 ScaleFactor rsqrt_q60(uint64_t x) noexcept { return rsqrt60(x); }
 
-bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x0,
-                 int32_t* x1) noexcept {
-  int32_t lo = 0, hi = 0;
-  row_bounds(a, &lo, &hi);
-  if (lo < xmin) lo = xmin;
-  if (hi > xmax) hi = xmax;
-  if (lo >= hi) return false;
-  *x0 = lo;
-  *x1 = hi;
-  return true;
-}
-
 int32_t depth_at(const ActiveTriangle& a, int32_t x) noexcept {
   int64_t e[3];
   edge_values(a, x, e);
@@ -489,17 +488,29 @@ void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, in
             static_cast<uint32_t>(y), dither);
 }
 
+SpanContext make_span_context(PixelFormat format, bool dither, bool affine, const Viewport* vp,
+                              const Material* material, const LightingEnv* env,
+                              const FastShading* fast) noexcept {
+  SpanContext c{format, dither, affine, vp, material, env, fast, SpanWriter::any, nullptr};
+  if (bits_per_pixel(format) == 16 && !dither) {
+    c.writer = SpanWriter::rgb16;
+    c.lut = &kLut565[static_cast<int>(format)];
+  } else if (format == PixelFormat::rgb888) {
+    c.writer = SpanWriter::rgb888;
+  }
+  return c;
+}
+
 uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
                     int32_t x1, uint8_t* line) noexcept {
   if (x1 <= x0) return 0;
-  const bool fast16 = bits_per_pixel(c.format) == 16 && !c.dither;
-  const Lut565* lut = fast16 ? &kLut565[static_cast<int>(c.format)] : nullptr;
+  const Lut565* lut = static_cast<const Lut565*>(c.lut);
   switch (static_cast<Shading>(a.shading)) {
     case Shading::flat: fill_run(c.format, c.dither, a.v.flat, y, x0, x1, line); break;
     case Shading::gouraud:
-      if (fast16) {
+      if (c.writer == SpanWriter::rgb16) {
         shade_gouraud(a, y, x0, x1, Writer565{line, lut});
-      } else if (c.format == PixelFormat::rgb888) {
+      } else if (c.writer == SpanWriter::rgb888) {
         shade_gouraud(a, y, x0, x1, Writer888{line});
       } else {
         shade_gouraud(a, y, x0, x1, WriterAny{&c, line, y});
@@ -507,9 +518,9 @@ uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, in
       break;
     case Shading::phong:
       if (c.fast != nullptr) {
-        if (fast16) {
+        if (c.writer == SpanWriter::rgb16) {
           shade_phong_fast(c, a, y, x0, x1, Writer565{line, lut});
-        } else if (c.format == PixelFormat::rgb888) {
+        } else if (c.writer == SpanWriter::rgb888) {
           shade_phong_fast(c, a, y, x0, x1, Writer888{line});
         } else {
           shade_phong_fast(c, a, y, x0, x1, WriterAny{&c, line, y});

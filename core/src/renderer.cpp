@@ -15,6 +15,14 @@ struct CachedVertex {
   int16_t x_q4, y_q4;  // x_q4 == kNeedsClip: outside near/far/guard band
 };
 
+// One slot of the vertex shading cache (RendererLimits::shade_cache): a source vertex's
+// Gouraud colour (Rgb15, UQ1.15) or its Phong normal as set_planes takes it (Q1.15).
+struct ShadeSlot {
+  uint16_t tag;    // global vertex index + 1; 0: empty
+  uint16_t v[3];
+};
+static_assert(sizeof(ShadeSlot) == 8, "the RAM formula in renderer.hpp counts 8 B per slot");
+
 struct ObjectFrame {
   ObjectXform xf;
   FastShading fast;
@@ -23,7 +31,7 @@ struct ObjectFrame {
 };
 
 struct Layout {
-  size_t objects, cache, rows, pending, depth, winner, band, active, xorder, total;
+  size_t objects, cache, shade, rows, pending, depth, winner, band, active, xorder, total;
 };
 
 size_t align8(size_t v) noexcept { return (v + 7u) & ~size_t{7}; }
@@ -36,6 +44,13 @@ uint32_t pending_capacity(const RendererLimits& l) noexcept {
   return p < l.max_triangles ? p : l.max_triangles;
 }
 
+// Slots of the vertex shading cache: shade_cache rounded down to a power of two (0: none).
+uint32_t shade_slots(const RendererLimits& l) noexcept {
+  uint32_t n = l.shade_cache;
+  while ((n & (n - 1)) != 0) n &= n - 1;
+  return n;
+}
+
 Layout layout_for(const RendererLimits& l) noexcept {
   Layout o{};
   size_t at = 0;
@@ -46,6 +61,7 @@ Layout layout_for(const RendererLimits& l) noexcept {
   };
   o.objects = take(sizeof(ObjectFrame) * l.max_objects);
   o.cache = take((l.compact_cache ? sizeof(int16_t) : sizeof(CachedVertex)) * l.max_vertices);
+  o.shade = take(sizeof(ShadeSlot) * shade_slots(l));
   o.rows = take(sizeof(uint16_t) * l.max_height);
   o.pending = take(sizeof(uint16_t) * pending_capacity(l));
   o.depth = take(sizeof(int32_t) * l.max_width);
@@ -67,6 +83,8 @@ struct Frame {
   ObjectFrame* obj;
   CachedVertex* cache;   // xy cache (default)
   int16_t* cache_y;      // compact cache: y only (RendererLimits::compact_cache)
+  ShadeSlot* shade;      // vertex shading cache, direct-mapped by global vertex index
+  uint32_t shade_mask;   // its slots - 1 (shade null when it has none)
   uint16_t* row_end;     // per row of the band: one past its last pending entry
   uint16_t* pending;     // the band's triangles (global index), by first row
   uint32_t max_pending;
@@ -475,14 +493,37 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     }
     return fn;
   };
+  // The shading cache holds what depends on the source vertex alone: its Gouraud colour,
+  // or its Phong normal in Q1.15 (unclipped only: the clipper blends the Q2.30 normals).
+  // A vertex whose normal came from the face is never stored. Hits are copied out before
+  // anything is stored: two vertices of a triangle may share a slot.
+  ShadeSlot* slot[3] = {nullptr, nullptr, nullptr};
+  bool hit[3] = {false, false, false};
+  uint16_t cached[3][3];
+  if (f.shade != nullptr && mesh.normals != nullptr &&
+      (so.shading == Shading::gouraud || (so.shading == Shading::phong && !clipped))) {
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t gv = of.vbase + tri.v[k];
+      if (gv >= 0xFFFFu) continue;  // the 16-bit tag cannot name it
+      slot[k] = &f.shade[gv & f.shade_mask];
+      hit[k] = slot[k]->tag == gv + 1u;
+      if (hit[k])
+        for (int c = 0; c < 3; ++c) cached[k][c] = slot[k]->v[c];
+    }
+  }
+  auto store = [&](int k, uint16_t a, uint16_t b, uint16_t c) {
+    if (slot[k] != nullptr) *slot[k] = {static_cast<uint16_t>(of.vbase + tri.v[k] + 1u), {a, b, c}};
+  };
   Vec3<Q2_30> vn[3];
   if (so.shading != Shading::flat) {
     for (int k = 0; k < 3; ++k) {
+      if (hit[k]) continue;
       if (mesh.normals != nullptr) {
         vn[k] = eye_normal(of.xf, mesh.normals[tri.v[k]]);
         if (vn[k].x.raw == 0 && vn[k].y.raw == 0 && vn[k].z.raw == 0) {
           ++f.st->zero_normals;
           vn[k] = face();
+          slot[k] = nullptr;
         }
       } else {
         vn[k] = face();
@@ -490,6 +531,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     }
   }
   uint16_t src_color[3][3] = {};
+  int16_t src_q15[3][3] = {};  // Phong, unclipped: the source normals for set_planes
   if (so.shading == Shading::flat) {
     eyes();
     const Vec3<Q16_16> c{Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].x.raw} + eye[1].x.raw + eye[2].x.raw) / 3)),
@@ -499,10 +541,27 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     flat_colour = {to_8bit(s.r), to_8bit(s.g), to_8bit(s.b)};
   } else if (so.shading == Shading::gouraud) {
     for (int k = 0; k < 3; ++k) {
+      if (hit[k]) {
+        for (int c = 0; c < 3; ++c) src_color[k][c] = cached[k][c];
+        continue;
+      }
       const Rgb15 s = of.fast_ok ? shade_fast(of.fast, vn[k]) : shade(mat, env, vn[k], eyes()[k]);
       src_color[k][0] = s.r;
       src_color[k][1] = s.g;
       src_color[k][2] = s.b;
+      store(k, s.r, s.g, s.b);
+    }
+  } else if (so.shading == Shading::phong && !clipped) {
+    for (int k = 0; k < 3; ++k) {
+      if (hit[k]) {
+        for (int c = 0; c < 3; ++c) src_q15[k][c] = static_cast<int16_t>(cached[k][c]);
+        continue;
+      }
+      src_q15[k][0] = to_q15(vn[k].x);
+      src_q15[k][1] = to_q15(vn[k].y);
+      src_q15[k][2] = to_q15(vn[k].z);
+      store(k, static_cast<uint16_t>(src_q15[k][0]), static_cast<uint16_t>(src_q15[k][1]),
+            static_cast<uint16_t>(src_q15[k][2]));
     }
   }
 
@@ -534,9 +593,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
         attr[k][3] = 32768;  // the denominator's 1.0
       } else if (so.shading == Shading::phong) {
         if (identity) {
-          attr[k][0] = to_q15(vn[j].x);
-          attr[k][1] = to_q15(vn[j].y);
-          attr[k][2] = to_q15(vn[j].z);
+          for (int c = 0; c < 3; ++c) attr[k][c] = src_q15[j][c];
         } else {
           int64_t sum[3] = {0, 0, 0};
           for (int i = 0; i < 3; ++i) {
@@ -626,8 +683,8 @@ struct RowShader {
     if (a.object != ctx_object) {
       const SceneObject& so = f.scene->objects[a.object];
       const ObjectFrame& of = f.obj[a.object];
-      ctx = SpanContext{f.tgt.format, f.tgt.dither, f.tgt.affine, &f.vp, so.material,
-                        &f.scene->lighting, of.fast_ok ? &of.fast : nullptr};
+      ctx = make_span_context(f.tgt.format, f.tgt.dither, f.tgt.affine, &f.vp, so.material,
+                              &f.scene->lighting, of.fast_ok ? &of.fast : nullptr);
       ctx_object = a.object;
     }
     shaded += shade_span(ctx, a, y, x0, x1, line);
@@ -796,6 +853,10 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   f.obj = reinterpret_cast<ObjectFrame*>(base + lay.objects);
   f.cache = limits_.compact_cache ? nullptr : reinterpret_cast<CachedVertex*>(base + lay.cache);
   f.cache_y = limits_.compact_cache ? reinterpret_cast<int16_t*>(base + lay.cache) : nullptr;
+  const uint32_t slots = shade_slots(limits_);
+  f.shade = slots != 0 ? reinterpret_cast<ShadeSlot*>(base + lay.shade) : nullptr;
+  f.shade_mask = slots - 1;
+  for (uint32_t i = 0; i < slots; ++i) f.shade[i].tag = 0;
   f.row_end = reinterpret_cast<uint16_t*>(base + lay.rows);
   f.pending = reinterpret_cast<uint16_t*>(base + lay.pending);
   f.max_pending = pending_capacity(limits_);

@@ -119,3 +119,50 @@ TEST_CASE("a shorter pending list: more passes over the triangles, the same fram
     }
   }
 }
+
+TEST_CASE("the vertex shading cache changes neither the frame nor the stats, only the RAM") {
+  // S1 as it is, with the camera so close that the near plane clips the sphere, and with a
+  // second object on the same mesh (the cache is indexed by vertex across objects); some
+  // normals zeroed, so those vertices take the face normal, which is never cached.
+  for (int variant = 0; variant < 3; ++variant) {
+    for (Shading mode : {Shading::gouraud, Shading::phong}) {
+      S1 s1(mode);
+      for (size_t i = 0; i < s1.mesh->core.normals.size(); i += 37) s1.mesh->core.normals[i] = {};
+      s1.mesh->mesh = s1.mesh->core.view();
+      SceneObject two[2] = {s1.obj, s1.obj};
+      if (variant == 1) {
+        s1.scene.camera = make_camera(look_at({0.1, 0.05, 1.3}, {0, 0, 0}, {0, 1, 0}), 240, 90, 0.35, 100);
+      } else if (variant == 2) {
+        two[0].model = translate_scale(-0.6, 0, 0, s1.mesh->scale * 0.5);
+        two[1].model = translate_scale(0.6, 0.1, -0.2, s1.mesh->scale * 0.5);
+        s1.scene.objects = two;
+        s1.scene.object_count = 2;
+      }
+      RenderTarget t;
+      t.format = PixelFormat::rgb565_be;
+      RendererLimits lim;
+      lim.max_active = 254;
+      lim.shade_cache = 0;
+      const Frame a = render(s1.scene, t, lim);
+      REQUIRE(a.ok);
+      INFO("variant " << variant << " drawn " << a.stats.triangles_drawn << " clipped "
+                      << a.stats.triangles_clipped << " zero normals " << a.stats.zero_normals);
+      CHECK(a.stats.zero_normals > 0);
+      if (variant == 1) CHECK(a.stats.triangles_clipped > 0);
+      for (uint16_t slots : {uint16_t{1}, uint16_t{3}, uint16_t{64}, uint16_t{4096}}) {
+        lim.shade_cache = slots;
+        const Frame b = render(s1.scene, t, lim);
+        INFO("variant " << variant << " mode " << static_cast<int>(mode) << " slots " << slots);
+        REQUIRE(b.ok);
+        CHECK(a.pixels == b.pixels);
+        const uint32_t pow2 = slots == 3 ? 2u : slots;  // rounded down to a power of two
+        CHECK(b.stats.ram_bytes == a.stats.ram_bytes + 8u * pow2);  // 8 bytes a slot
+        CHECK(a.stats.triangles_drawn == b.stats.triangles_drawn);
+        CHECK(a.stats.triangles_clipped == b.stats.triangles_clipped);
+        CHECK(a.stats.zero_normals == b.stats.zero_normals);
+        CHECK(a.stats.pixels_covered == b.stats.pixels_covered);
+        CHECK(b.stats.pixels_shaded == b.stats.pixels_covered);
+      }
+    }
+  }
+}

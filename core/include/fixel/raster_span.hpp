@@ -40,13 +40,24 @@ constexpr uint8_t to_8bit(uint32_t c15) noexcept {
 ScaleFactor rsqrt_q60(uint64_t x) noexcept;
 
 // Covered pixels [*x0, *x1) of the triangle on its current row, within [xmin, xmax).
-bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x0,
-                 int32_t* x1) noexcept;
+inline bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x0,
+                        int32_t* x1) noexcept {
+  int32_t lo = 0, hi = 0;
+  row_bounds(a, &lo, &hi);
+  if (lo < xmin) lo = xmin;
+  if (hi > xmax) hi = xmax;
+  if (lo >= hi) return false;
+  *x0 = lo;
+  *x1 = hi;
+  return true;
+}
 
 // Depth (near / w, Q0.28) at the centre of pixel x of the current row (x inside the span).
 int32_t depth_at(const ActiveTriangle& a, int32_t x) noexcept;
 // Depth step per pixel along a row (Q0.28, rounded): sum(16 A_k z_k) / area2.
 int32_t depth_step(const ActiveTriangle& a) noexcept;
+
+enum class SpanWriter : uint8_t { rgb16, rgb888, any };  // how shade_span stores a pixel
 
 struct SpanContext {
   PixelFormat format;
@@ -56,7 +67,14 @@ struct SpanContext {
   const Material* material;
   const LightingEnv* env;
   const FastShading* fast;  // null: general model per pixel
+  SpanWriter writer;        // from format and dither (make_span_context)
+  const void* lut;          // the 16-bit formats' channel tables (rgb16 only)
 };
+
+// The context for one object's spans, with the pixel writer chosen once.
+SpanContext make_span_context(PixelFormat format, bool dither, bool affine, const Viewport* vp,
+                              const Material* material, const LightingEnv* env,
+                              const FastShading* fast) noexcept;
 
 // Fills pixels [x0, x1) of row y with one colour (flat runs, background): fill_span with the
 // undithered 16-bit formats packed once.

@@ -227,6 +227,8 @@ FIXEL_FUZZ_TARGET(raster) {
   // Odd: a pending list only max_active long, so the frame takes several passes over the
   // triangles (the image must not change).
   if ((capacity & 1) != 0) limits.max_pending = limits.max_active;
+  // Bit 1: a one-slot vertex shading cache, where every vertex of a triangle collides.
+  if ((capacity & 2) != 0) limits.shade_cache = 1;
   switch (capacity) {
     case 0xFF: limits.max_vertices /= 2; break;
     case 0xFE: limits.max_triangles /= 2; break;
