@@ -37,19 +37,19 @@ EdgeWalk make_walk(const EdgeFn& e, int64_t r, int32_t need) noexcept {
     const int64_t d = int64_t{e.a} * 16, n = need - r;
     const int64_t x = -floor_div_fast(-n, d);
     w.x = static_cast<int32_t>(x);
-    w.f = static_cast<int32_t>(d - 1 - (x * d - n));
+    w.f = static_cast<int32_t>(d - 1 - (smul32_wide(static_cast<int32_t>(x), static_cast<int32_t>(d)) - n));
     const int64_t t = -int64_t{e.b} * 16, q = floor_div_fast(t, d);
     w.qs = static_cast<int32_t>(q);
-    w.rs = static_cast<int32_t>(t - q * d);
+    w.rs = static_cast<int32_t>(t - smul32_wide(w.qs, static_cast<int32_t>(d)));
     w.d = static_cast<int32_t>(d);
   } else {  // right: x = floor((r - need) / d) + 1; per row the numerator grows by 16B
     const int64_t d = -int64_t{e.a} * 16, m = r - need;
     const int64_t x = floor_div_fast(m, d);
     w.x = static_cast<int32_t>(x + 1);
-    w.f = static_cast<int32_t>(m - x * d);
+    w.f = static_cast<int32_t>(m - smul32_wide(static_cast<int32_t>(x), static_cast<int32_t>(d)));
     const int64_t t = int64_t{e.b} * 16, q = floor_div_fast(t, d);
     w.qs = static_cast<int32_t>(q);
-    w.rs = static_cast<int32_t>(t - q * d);
+    w.rs = static_cast<int32_t>(t - smul32_wide(w.qs, static_cast<int32_t>(d)));
     w.d = static_cast<int32_t>(d);
   }
   return w;
@@ -61,7 +61,7 @@ EdgeWalk make_walk(const EdgeFn& e, int64_t r, int32_t need) noexcept {
 // <= 2^16 and x stays within +-2^30 over the <= 2^11 rows of a target: all int32.
 void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y, int vertex_of_walk[3]) noexcept {
   const TriangleEdges e = make_edges(s);
-  const int64_t py = pixel_centre_q4(y);
+  const int32_t py = y * 16 + 8;  // pixel_centre_q4(y); |y| < 2^11
   int lefts[2] = {0, 0}, rights[2] = {0, 0}, nl = 0, nr = 0, horizontal = -1;
   for (int k = 0; k < 3; ++k) {
     if (e.e[k].a > 0) {
@@ -77,7 +77,7 @@ void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y, int ver
   if (horizontal >= 0) order[2] = horizontal;
   for (int i = 0; i < 3; ++i) {
     const EdgeFn& f = e.e[order[i]];
-    const int64_t r = int64_t{f.a} * 8 + int64_t{f.b} * py + f.c;
+    const int64_t r = int64_t{f.a} * 8 + smul32_wide(f.b, py) + f.c;
     if (i < walks) {
       a.walk[i] = make_walk(f, r, f.top_left ? 0 : 1);
     } else {
@@ -104,10 +104,10 @@ void edge_values(const ActiveTriangle& a, int32_t x, int64_t e[3]) noexcept {
   const EdgeWalk& w0 = a.walk[0];
   const EdgeWalk& w1 = a.walk[1];
   const EdgeWalk& w2 = a.walk[2];
-  e[0] = edge_need(a, 0) + int64_t{w0.d} * (x - w0.x) + (w0.d - 1 - w0.f);  // walk 0 is a left edge
-  e[1] = nl == 2 ? edge_need(a, 1) + int64_t{w1.d} * (x - w1.x) + (w1.d - 1 - w1.f)
-                 : edge_need(a, 1) + int64_t{w1.d} * (w1.x - 1 - x) + w1.f;
-  e[2] = n_walk(a) == 2 ? horizontal_value(a) : edge_need(a, 2) + int64_t{w2.d} * (w2.x - 1 - x) + w2.f;
+  e[0] = edge_need(a, 0) + smul32_wide(w0.d, x - w0.x) + (w0.d - 1 - w0.f);  // walk 0 is a left edge
+  e[1] = nl == 2 ? edge_need(a, 1) + smul32_wide(w1.d, x - w1.x) + (w1.d - 1 - w1.f)
+                 : edge_need(a, 1) + smul32_wide(w1.d, w1.x - 1 - x) + w1.f;
+  e[2] = n_walk(a) == 2 ? horizontal_value(a) : edge_need(a, 2) + smul32_wide(w2.d, w2.x - 1 - x) + w2.f;
 }
 
 void edge_steps(const ActiveTriangle& a, int32_t de[3]) noexcept {

@@ -36,7 +36,8 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3
   for (int k = 0; k < 3; ++k) {
     ea[k] = int64_t{e.e[k].a} * 16;
     eb[k] = int64_t{e.e[k].b} * 16;
-    eo[k] = e.e[k].at(pixel_centre_q4(ox), pixel_centre_q4(oy));
+    // E_k at the origin's centre (16 o + 8 < 2^15): two exact 32x32->64 products.
+    eo[k] = smul32_wide(e.e[k].a, ox * 16 + 8) + smul32_wide(e.e[k].b, oy * 16 + 8) + e.e[k].c;
     const uint64_t mk[3] = {magnitude64(eo[k]), magnitude64(ea[k]), magnitude64(eb[k])};
     for (const uint64_t v : mk) m = v > m ? v : m;
   }
@@ -70,7 +71,7 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3
       eb32[k] = static_cast<int32_t>(eb[k]);
     }
     fill(eo32, ea32, eb32, [](int32_t at, uint32_t z) { return at * static_cast<int32_t>(z); },  // < 2^30
-         [](int32_t e_, int32_t w) { return smul32_wide(e_, w); });
+         [](int32_t e_, int32_t w) { return smul32_wide_small(w, e_); });  // E small on small triangles
   } else {
     fill(eo, ea, eb, [t](int32_t at, uint32_t z) { return (int64_t{at} * z) >> t; },
          [](int64_t e_, int64_t w) { return e_ * w; });
@@ -82,7 +83,9 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3
   if (count == 4 && sh > 0 && t == 0) {
     int64_t dmin = INT64_MAX, dmax = 0;
     for (int k = 0; k < 3; ++k) {
-      const int64_t dk = (area * ((int64_t{attr[k][3]} * zeta[k]) >> t)) >> sh;
+      const int32_t w = attr[k][3] * static_cast<int32_t>(zeta[k]);  // t == 0: < 2^30
+      const int64_t dk = (area >= INT32_MIN && area <= INT32_MAX ? smul32_wide(static_cast<int32_t>(area), w)
+                                                                : area * w) >> sh;
       dmin = dk < dmin ? dk : dmin;
       dmax = dk > dmax ? dk : dmax;
     }

@@ -463,7 +463,7 @@ int32_t depth_step(const ActiveTriangle& a) noexcept {
   edge_steps(a, de);
   const int64_t area = e[0] + e[1] + e[2];  // sum of the edge functions: area2 everywhere
   int64_t dz = 0;
-  for (int k = 0; k < 3; ++k) dz += int64_t{de[k]} * a.z[k];
+  for (int k = 0; k < 3; ++k) dz += smul32_wide(de[k], static_cast<int32_t>(a.z[k]));  // z < 2^28
   return area > 0 ? saturate<int32_t>(div_round64(dz, area)) : 0;
 }
 

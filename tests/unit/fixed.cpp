@@ -41,6 +41,21 @@ TEST_CASE("portable 32x16->64 product equals the native one") {
     for (int16_t b : eb) CHECK(smul32x16_wide_portable(a, b) == static_cast<int64_t>(a) * b);
 }
 
+TEST_CASE("the small-operand product takes either path and equals the native one") {
+  std::mt19937_64 rng(4242);
+  for (int i = 0; i < 200000; ++i) {
+    const int32_t a = static_cast<int32_t>(static_cast<uint32_t>(rng()));
+    // Half the b fit int16 (the two-multiply path), half do not.
+    const int32_t b = (i & 1) != 0 ? static_cast<int16_t>(static_cast<uint16_t>(rng()))
+                                   : static_cast<int32_t>(static_cast<uint32_t>(rng()));
+    REQUIRE(smul32_wide_small_portable(a, b) == static_cast<int64_t>(a) * b);
+    REQUIRE(smul32_wide_small(a, b) == static_cast<int64_t>(a) * b);
+  }
+  const int32_t e[] = {0, 1, -1, INT16_MAX, INT16_MIN, INT16_MAX + 1, INT16_MIN - 1, INT32_MAX, INT32_MIN};
+  for (int32_t a : e)
+    for (int32_t b : e) CHECK(smul32_wide_small_portable(a, b) == static_cast<int64_t>(a) * b);
+}
+
 TEST_CASE("shift_right_round64 rounds half up, including near INT64 limits") {
   std::mt19937_64 rng(7);
   for (int i = 0; i < 100000; ++i) {

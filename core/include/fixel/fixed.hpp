@@ -18,6 +18,8 @@
 #include <stdint.h>
 #include <type_traits>
 
+#include "fixel/recip.hpp"  // udiv32_by16_seeded: udiv64_32_portable's digits on M0
+
 namespace fixel {
 
 // ---- bits and magnitudes -------------------------------------------------------------------
@@ -77,6 +79,16 @@ constexpr int64_t smul32x16_wide(int32_t a, int16_t b) noexcept {
 
 constexpr int64_t smul32_wide(int32_t a, int32_t b) noexcept {
   return kNoLongMultiply ? smul32_wide_portable(a, b) : static_cast<int64_t>(a) * b;  // one SMULL / IMUL
+}
+
+// a * b exactly, cheapest when |b| < 2^15 (small screen deltas and edge terms, the common
+// case): there two 32-bit multiplies on Cortex-M0 instead of four.
+constexpr int64_t smul32_wide_small_portable(int32_t a, int32_t b) noexcept {
+  return b >= INT16_MIN && b <= INT16_MAX ? smul32x16_wide_portable(a, static_cast<int16_t>(b))
+                                          : smul32_wide_portable(a, b);
+}
+constexpr int64_t smul32_wide_small(int32_t a, int32_t b) noexcept {
+  return kNoLongMultiply ? smul32_wide_small_portable(a, b) : static_cast<int64_t>(a) * b;
 }
 
 // 16x16->32: one MULS on every ARM core.
@@ -213,15 +225,25 @@ constexpr uint32_t udiv64_32_portable(uint64_t n, uint32_t d, uint32_t* rem = nu
   const uint32_t un32 = s == 0 ? u1 : (u1 << s) | (u0 >> (32 - s));
   const uint32_t un10 = u0 << s;
   const uint32_t un1 = un10 >> 16, un0 = un10 & 0xFFFFu;
-  uint32_t q1 = un32 / vn1, rhat = un32 - q1 * vn1;
+  // Each quotient digit divides by vn1 in [2^15, 2^16): where there is no divide instruction
+  // (Cortex-M0: __udivsi3, ~100 instructions) by the exact reciprocal instead.
+  auto digit = [vn1](uint32_t num, uint32_t* r) {
+#if defined(__ARM_ARCH) && !defined(__ARM_FEATURE_IDIV)
+    return udiv32_by16_seeded(num, vn1, r);
+#else
+    *r = num % vn1;
+    return num / vn1;
+#endif
+  };
+  uint32_t rhat = 0;
+  uint32_t q1 = digit(un32, &rhat);
   while (q1 > 0xFFFFu || q1 * vn0 > ((rhat << 16) | un1)) {
     --q1;
     rhat += vn1;
     if (rhat > 0xFFFFu) break;
   }
   const uint32_t un21 = (un32 << 16) + un1 - q1 * v;  // modulo 2^32, as the algorithm needs
-  uint32_t q0 = un21 / vn1;
-  rhat = un21 - q0 * vn1;
+  uint32_t q0 = digit(un21, &rhat);
   while (q0 > 0xFFFFu || q0 * vn0 > ((rhat << 16) | un0)) {
     --q0;
     rhat += vn1;

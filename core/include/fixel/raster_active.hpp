@@ -96,8 +96,9 @@ constexpr uint8_t kNoDShift = 0xFF;
 void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3][4], int count,
                 bool affine, Plane* out) noexcept;
 
-// A plane's value at the centre of pixel (x, y), modulo 2^32.
-inline uint32_t plane_at(const Plane& p, const ActiveTriangle& a, int32_t x, int32_t y) noexcept {
+// A plane's value at the centre of pixel (x, y), modulo 2^32. (The always_inline helpers
+// here run once per entry and row or span; at -Os, the Cortex-M0 build, GCC would call them.)
+__attribute__((always_inline)) inline uint32_t plane_at(const Plane& p, const ActiveTriangle& a, int32_t x, int32_t y) noexcept {
   return static_cast<uint32_t>(p.v) + static_cast<uint32_t>(p.dx) * (static_cast<uint32_t>(x) - static_cast<uint32_t>(a.ox)) +
          static_cast<uint32_t>(p.dy) * (static_cast<uint32_t>(y) - static_cast<uint32_t>(a.oy));
 }
@@ -114,7 +115,7 @@ void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y,
                   int vertex_of_walk[3] = nullptr) noexcept;
 
 // Moves an entry's edge walks to the next row.
-inline void step_walk(EdgeWalk& w) noexcept {
+__attribute__((always_inline)) inline void step_walk(EdgeWalk& w) noexcept {
   w.f += w.rs;
   if (w.f >= w.d) {
     w.f -= w.d;
@@ -141,7 +142,7 @@ inline void advance_active(ActiveTriangle& a) noexcept {
 
 // Unclipped span bounds of the current row: first covered x and one past the last (empty
 // when lo >= hi, also when a horizontal edge excludes the row).
-inline void row_bounds(const ActiveTriangle& a, int32_t* lo, int32_t* hi) noexcept {
+__attribute__((always_inline)) inline void row_bounds(const ActiveTriangle& a, int32_t* lo, int32_t* hi) noexcept {
   const int nl = n_left(a);
   int32_t l = a.walk[0].x;
   int32_t h = a.walk[nl].x;

@@ -40,7 +40,7 @@ constexpr uint8_t to_8bit(uint32_t c15) noexcept {
 ScaleFactor rsqrt_q60(uint64_t x) noexcept;
 
 // Covered pixels [*x0, *x1) of the triangle on its current row, within [xmin, xmax).
-inline bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x0,
+__attribute__((always_inline)) inline bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x0,
                         int32_t* x1) noexcept {
   int32_t lo = 0, hi = 0;
   row_bounds(a, &lo, &hi);

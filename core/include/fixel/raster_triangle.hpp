@@ -19,6 +19,8 @@
 
 #include <stdint.h>
 
+#include "fixel/fixed.hpp"  // smul32_wide: the 32x32->64 products without __aeabi_lmul on M0
+
 namespace fixel {
 
 struct ScreenVertex {
@@ -34,7 +36,8 @@ struct ScreenTriangle {
 // Twice the signed area in Q.8 (1/256 pixel^2); < 0 for a front face (see above).
 constexpr int64_t signed_area2(const ScreenVertex& a, const ScreenVertex& b,
                                const ScreenVertex& c) noexcept {
-  return int64_t{b.x_q4 - a.x_q4} * (c.y_q4 - a.y_q4) - int64_t{c.x_q4 - a.x_q4} * (b.y_q4 - a.y_q4);
+  return smul32_wide_small(b.x_q4 - a.x_q4, c.y_q4 - a.y_q4) -
+         smul32_wide_small(c.x_q4 - a.x_q4, b.y_q4 - a.y_q4);
 }
 
 // One edge function E(p) = A p.x + B p.y + C (p in Q.4).
@@ -51,7 +54,7 @@ constexpr EdgeFn make_edge(const ScreenVertex& vi, const ScreenVertex& vj) noexc
   EdgeFn e;
   e.a = vi.y_q4 - vj.y_q4;
   e.b = vj.x_q4 - vi.x_q4;
-  e.c = -(int64_t{e.a} * vi.x_q4 + int64_t{e.b} * vi.y_q4);
+  e.c = -(smul32_wide_small(e.a, vi.x_q4) + smul32_wide_small(e.b, vi.y_q4));
   e.top_left = e.a > 0 || (e.a == 0 && e.b > 0);
   return e;
 }

@@ -21,7 +21,7 @@ inline constexpr RecipSeed kRecipSeed = make_recip_seed();
 // floor(2^31 / d) for d in [2^15, 2^16) with no division: the seed, one Newton step (good to
 // about 2^-17) and a remainder correction of a step or two. tests/unit/recip.cpp checks it
 // against the division for every d.
-inline uint32_t recip31_seeded(uint32_t d) noexcept {
+constexpr uint32_t recip31_seeded(uint32_t d) noexcept {
   uint32_t r = detail::kRecipSeed.v[(d >> 7) - 256u];
   const int32_t e = static_cast<int32_t>((1u << 31) - d * r);  // |e| < 2^23
   r = static_cast<uint32_t>(static_cast<int32_t>(r) + ((static_cast<int32_t>(r) * (e >> 8)) >> 23));
@@ -35,6 +35,22 @@ inline uint32_t recip31_seeded(uint32_t d) noexcept {
     rem -= static_cast<int32_t>(d);
   }
   return r;
+}
+
+// floor(n / d) for d in [2^15, 2^16), any n, and its remainder, with no division: the
+// reciprocal above, one 32x32->64 product (q is then at most 2 short: n / 2^31 < 2) and at
+// most two corrections. udiv64_32_portable's digit step on cores without a divide.
+constexpr uint32_t udiv32_by16_seeded(uint32_t n, uint32_t d, uint32_t* rem) noexcept {
+  const uint32_t r = recip31_seeded(d);
+  const uint32_t nl = n & 0xFFFFu, nh = n >> 16;  // n r / 2^31 from 16-bit halves (r <= 2^16)
+  uint32_t q = static_cast<uint32_t>(((static_cast<uint64_t>(nh * r) << 16) + nl * r) >> 31);
+  uint32_t m = n - q * d;
+  while (m >= d) {
+    ++q;
+    m -= d;
+  }
+  *rem = m;
+  return q;
 }
 
 // floor(2^31 / d) for d in [2^15, 2^16): the division where the core has a divide
