@@ -11,20 +11,16 @@ fixel_register_board_lib(fixel_board_fbdev)
 # screendump with its own render of the same scene.
 #
 # 1. The scene as constant core data: host_sim/scenes/default.json at the
-#    vesafb mode's 800x600, converted by host_sim, written by fixel-scenegen's
-#    emitter (firmware/scenegen/emit.cpp, compiled in here because the firmware
-#    part that builds fixel-scenegen may be switched off).
-add_executable(fixel-fbdev-scenegen fb_scenegen.cpp ${PROJECT_SOURCE_DIR}/firmware/scenegen/emit.cpp)
-target_include_directories(fixel-fbdev-scenegen PRIVATE ${PROJECT_SOURCE_DIR}/firmware/scenegen)
-target_compile_options(fixel-fbdev-scenegen PRIVATE ${FIXEL_HOST_FLAGS})
-target_link_libraries(fixel-fbdev-scenegen PRIVATE fixel::fixel_host fixel::core)
+#    vesafb mode's 800x600, converted by host_sim and written by fixel-scenegen
+#    (the firmware's generator, defined by whichever part includes it first).
+include(${PROJECT_SOURCE_DIR}/firmware/scenegen/tool.cmake)
 set(_fb_gen ${CMAKE_BINARY_DIR}/generated/fbdev)
 set(_fb_scene_json ${PROJECT_SOURCE_DIR}/host_sim/scenes/default.json)
 add_custom_command(OUTPUT ${_fb_gen}/fb_scene_data.hpp
-  COMMAND fixel-fbdev-scenegen --scene ${_fb_scene_json} --width 800 --height 600 --format rgb565_le
+  COMMAND fixel-scenegen --scene ${_fb_scene_json} --width 800 --height 600 --format rgb565_le
           --name fbdev_default --out ${_fb_gen}/fb_scene_data.hpp
-  DEPENDS fixel-fbdev-scenegen ${_fb_scene_json}
-  COMMENT "fixel-fbdev-scenegen default.json (800x600 rgb565_le) -> fb_scene_data.hpp"
+  DEPENDS fixel-scenegen ${_fb_scene_json}
+  COMMENT "fixel-scenegen default.json (800x600 rgb565_le) -> fb_scene_data.hpp"
   VERBATIM)
 
 # 2. The scene's render call, for host-side code (tests, the QEMU test's host side).

@@ -2,7 +2,7 @@
 //
 // Owns: the demo scene (host_sim/scenes/default.json rendered at 800x600, the
 // vesafb mode of the real-kernel test), as constant core data generated at
-// build time by fixel-fbdev-scenegen (fb_scene_data.hpp in the build tree), its
+// build time by fixel-scenegen (fb_scene_data.hpp in the build tree), its
 // renderer limits and render target, and the one call that renders it into a
 // line sink. The guest calls it with FbPanel on the kernel's frame buffer; the
 // host side of the test and tests/driver/fbdev_scene.cpp call it with a memory

@@ -4,9 +4,7 @@
 # cross builds only). The headers land in <host build>/generated/fixel_scenes/,
 # which the cross sub-builds find through -DFIXEL_HOST_BINARY_DIR; the
 # fixel_host_tools target makes every sub-build wait for them.
-add_executable(fixel-scenegen ${CMAKE_CURRENT_LIST_DIR}/scenegen.cpp ${CMAKE_CURRENT_LIST_DIR}/emit.cpp)
-target_compile_options(fixel-scenegen PRIVATE ${FIXEL_HOST_FLAGS})
-target_link_libraries(fixel-scenegen PRIVATE fixel::fixel_host fixel::core)
+include(${CMAKE_CURRENT_LIST_DIR}/tool.cmake)
 
 set(FIXEL_SCENE_DATA_DIR ${CMAKE_BINARY_DIR}/generated/fixel_scenes)
 set(FIXEL_FW_SCENES s1-sphere oled-sphere oled-torus lcd-scene)
