@@ -670,7 +670,8 @@ struct RowShader {
   void background(int32_t x0, int32_t x1) noexcept {
     if (x1 > x0) fill_run(f.tgt.format, f.tgt.dither, f.scene->background, y, x0, x1, line);
   }
-  void span(uint8_t slot, int32_t x0, int32_t x1) noexcept {
+  // always_inline, as flush below: once per span; at -Os (Cortex-M0) GCC would call them.
+  __attribute__((always_inline)) void span(uint8_t slot, int32_t x0, int32_t x1) noexcept {
     const ActiveTriangle& a = f.act[slot];
     covered += static_cast<uint32_t>(x1 - x0);
     // Flat runs are filled here, not through shade_span's flat case: the call and its
@@ -738,7 +739,7 @@ __attribute__((noinline)) void render_row(Frame& f, int32_t y, uint8_t* line) no
   int32_t cursor = 0;                   // everything left of it is written
   int cb = -1, ce = -1;                  // the open cluster: xorder[cb .. ce)
   int32_t cx0 = 0, cx1 = 0;
-  auto flush = [&]() {
+  auto flush = [&]() __attribute__((always_inline)) {
     if (cb < 0) return;
     rs.background(cursor, cx0);
     if (ce - cb == 1) {
