@@ -16,12 +16,14 @@ struct CachedVertex {
 };
 
 // One slot of the vertex shading cache (RendererLimits::shade_cache): a source vertex's
-// Gouraud colour (Rgb15, UQ1.15) or its Phong normal as set_planes takes it (Q1.15).
+// Gouraud colour (Rgb15, UQ1.15) or its Phong normal as set_planes takes it (Q1.15), and its
+// depth. Stored only from unclipped triangles, where the depth is the vertex's own.
 struct ShadeSlot {
-  uint16_t tag;    // global vertex index + 1; 0: empty
+  uint16_t tag;      // global vertex index + 1; 0: empty
   uint16_t v[3];
+  uint32_t z_q28;    // near / w (ScreenVertex::z_q28)
 };
-static_assert(sizeof(ShadeSlot) == 8, "the RAM formula in renderer.hpp counts 8 B per slot");
+static_assert(sizeof(ShadeSlot) == 12, "the RAM formula in renderer.hpp counts 12 B per slot");
 
 struct ObjectFrame {
   ObjectXform xf;
@@ -437,10 +439,18 @@ __attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
     return;
   }
   // Not clipped: pass 1 culled with these cached integers, so this is make_pieces' result
-  // without transforming x and y again; only the depths are computed.
+  // without transforming x and y again; only the depths are computed (or found in the
+  // shading cache, which activate_pieces fills from unclipped triangles like this one).
   ScreenVertex sv[3];
+  const bool cached = f.shade != nullptr && f.scene->objects[o].shading != Shading::flat;  // flat stores none
   for (int k = 0; k < 3; ++k) {
-    const CachedVertex& c = f.cache[of.vbase + tri.v[k]];
+    const uint32_t gv = of.vbase + tri.v[k];
+    const CachedVertex& c = f.cache[gv];
+    const ShadeSlot* s = cached ? &f.shade[gv & f.shade_mask] : nullptr;
+    if (s != nullptr && gv < 0xFFFFu && s->tag == gv + 1u) {
+      sv[k] = {c.x_q4, c.y_q4, s->z_q28};
+      continue;
+    }
     const Q16_16 w = Q16_16::from_raw(-eye_depth(of.xf, mesh.positions[tri.v[k]]).raw);
     sv[k] = {c.x_q4, c.y_q4, depth_q28(f.vp, w)};
   }
@@ -494,12 +504,22 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     return fn;
   };
   // The shading cache holds what depends on the source vertex alone: its Gouraud colour,
-  // or its Phong normal in Q1.15 (unclipped only: the clipper blends the Q2.30 normals).
-  // A vertex whose normal came from the face is never stored. Hits are copied out before
-  // anything is stored: two vertices of a triangle may share a slot.
+  // or its Phong normal in Q1.15 (unclipped only: the clipper blends the Q2.30 normals),
+  // with its depth; clipped triangles read colours from it but never store (their piece
+  // vertices are not the source vertices). A vertex whose normal came from the face is
+  // never stored. Hits are copied out before anything is stored: two vertices of a
+  // triangle may share a slot.
   ShadeSlot* slot[3] = {nullptr, nullptr, nullptr};
   bool hit[3] = {false, false, false};
   uint16_t cached[3][3];
+  uint32_t src_z[3] = {0, 0, 0};  // unclipped: source vertex k's depth, from the piece
+  if (!clipped) {
+    for (int k = 0; k < 3; ++k) {
+      int j = 0;  // the source vertex of piece vertex k (identity weights, maybe reordered)
+      while (j < 2 && pieces[0].bary_q30[k][j] == 0) ++j;
+      src_z[j] = pieces[0].s.v[k].z_q28;
+    }
+  }
   if (f.shade != nullptr && mesh.normals != nullptr &&
       (so.shading == Shading::gouraud || (so.shading == Shading::phong && !clipped))) {
     for (int k = 0; k < 3; ++k) {
@@ -512,7 +532,8 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     }
   }
   auto store = [&](int k, uint16_t a, uint16_t b, uint16_t c) {
-    if (slot[k] != nullptr) *slot[k] = {static_cast<uint16_t>(of.vbase + tri.v[k] + 1u), {a, b, c}};
+    if (slot[k] != nullptr && !clipped)
+      *slot[k] = {static_cast<uint16_t>(of.vbase + tri.v[k] + 1u), {a, b, c}, src_z[k]};
   };
   Vec3<Q2_30> vn[3];
   if (so.shading != Shading::flat) {

@@ -156,7 +156,7 @@ TEST_CASE("the vertex shading cache changes neither the frame nor the stats, onl
         REQUIRE(b.ok);
         CHECK(a.pixels == b.pixels);
         const uint32_t pow2 = slots == 3 ? 2u : slots;  // rounded down to a power of two
-        CHECK(b.stats.ram_bytes == a.stats.ram_bytes + 8u * pow2);  // 8 bytes a slot
+        CHECK(b.stats.ram_bytes == a.stats.ram_bytes + (12u * pow2 + 7u) / 8u * 8u);  // 12 B a slot, padded to 8
         CHECK(a.stats.triangles_drawn == b.stats.triangles_drawn);
         CHECK(a.stats.triangles_clipped == b.stats.triangles_clipped);
         CHECK(a.stats.zero_normals == b.stats.zero_normals);

@@ -25,7 +25,7 @@
 //   sizeof(Renderer)
 //   + max_objects * (ObjectXform + FastShading)        per-object frame state (~470 B)
 //   + 4 * max_vertices (2 with compact_cache)           screen cache
-//   + 8 * shade_cache (a power of two)                  vertex shading cache
+//   + 12 * shade_cache (a power of two)                 vertex shading cache
 //   + 2 * max_pending + 2 * max_height                  pending list and its row ends
 //   + 5 * max_width                                     depth line (int32) + winner line (uint8)
 //   + max_band_lines * max_width * max_bytes_per_pixel  the band being filled
@@ -34,7 +34,7 @@
 // Stack (not in ram_bytes): the deepest path is the span loop, 2.4 KiB measured on the
 // micro:bit (painted stack); the clipper's buffers are in separate, non-inlined frames.
 // S1 (1106 vertices, 2208 triangles, 240 x 240 RGB565, 1 line, 48 active, 640 pending,
-// 64 shading-cache slots, 1 object) measures 15480 bytes, 13272 with compact_cache; tests/unit/raster_ram.cpp
+// 64 shading-cache slots, 1 object) measures 15736 bytes, 13528 with compact_cache; tests/unit/raster_ram.cpp
 // asserts <= 16384 and <= 14336 from the stats. The peak active count on S1 is 42.
 // Nothing grows with the triangle count except through max_pending, which the caller
 // picks: S1 draws 594 triangles, so 640 is one pass (one scan of the triangle list).
@@ -84,9 +84,10 @@ struct RendererLimits {
   // collected and culled when their first row is reached (less RAM, more CPU). The image
   // and the stats are the same either way.
   bool compact_cache = false;
-  // Slots of the vertex shading cache (8 bytes each; rounded down to a power of two, 0: off):
-  // a vertex's Gouraud colour or Phong normal, direct-mapped by vertex index, so that the
-  // triangles sharing a vertex light it once. Never changes the image or the stats.
+  // Slots of the vertex shading cache (12 bytes each; rounded down to a power of two, 0: off):
+  // a vertex's Gouraud colour or Phong normal and its depth, direct-mapped by vertex index,
+  // so that the triangles sharing a vertex light and project it once. Never changes the
+  // image or the stats.
   uint16_t shade_cache = 64;
 };
 
