@@ -60,7 +60,11 @@ EdgeWalk make_walk(const EdgeFn& e, int64_t r, int32_t need) noexcept {
 // Ranges: |A|, |B| < 2^16 and |r| < 2^34 (coordinates < 2^15 in Q.4), so d < 2^21, |qs|
 // <= 2^16 and x stays within +-2^30 over the <= 2^11 rows of a target: all int32.
 void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y, int vertex_of_walk[3]) noexcept {
-  const TriangleEdges e = make_edges(s);
+  setup_active(a, s, make_edges(s), y, vertex_of_walk);
+}
+
+void setup_active(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdges& e, int32_t y,
+                  int vertex_of_walk[3]) noexcept {
   const int32_t py = y * 16 + 8;  // pixel_centre_q4(y); |y| < 2^11
   int lefts[2] = {0, 0}, rights[2] = {0, 0}, nl = 0, nr = 0, horizontal = -1;
   for (int k = 0; k < 3; ++k) {

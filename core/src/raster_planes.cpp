@@ -24,7 +24,11 @@ int32_t scale_wrap(int64_t v, int s) noexcept {
 // value d pixels from the origin is within (1 + d) / 2 units (2^-29 of full scale) of exact.
 void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3][4], int count,
                 bool affine, Plane* out) noexcept {
-  const TriangleEdges e = make_edges(s);
+  set_planes(a, s, make_edges(s), attr, count, affine, out);
+}
+
+void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdges& e,
+                const int32_t attr[3][4], int count, bool affine, Plane* out) noexcept {
   const int32_t ox = s.v[0].x_q4 >> 4, oy = s.v[0].y_q4 >> 4;  // arithmetic: floor
   a.ox = static_cast<int16_t>(ox);
   a.oy = static_cast<int16_t>(oy);
@@ -51,30 +55,36 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3
     zeta[k] = affine ? (1u << 15) - 1u : (zb > 15 ? z >> (zb - 15) : z << (15 - zb));
   }
   // Plane i = sum over k of E_k(origin / per x / per y) * w_ki, w_ki = attr_ki zeta_k >> t.
-  auto fill = [&](const auto* eo_, const auto* ea_, const auto* eb_, auto weight, auto mul) {
+  if (t == 0) {  // every E term below 2^31 (any on-screen triangle): 32x32->64 products
+    // The steps' coefficients sum to zero (sum A_k = sum B_k = 0), so sum(16 A_k w_k) =
+    // 16 A_1 (w_1 - w_0) + 16 A_2 (w_2 - w_0): seven exact products a plane, not nine.
+    // |w| < 2^30, so the differences fit int32; E is small on small triangles (the cheap
+    // operand of smul32_wide_small).
+    int32_t eo32[3];
+    for (int k = 0; k < 3; ++k) eo32[k] = static_cast<int32_t>(eo[k]);
+    const int32_t a1 = static_cast<int32_t>(ea[1]), a2 = static_cast<int32_t>(ea[2]);
+    const int32_t b1 = static_cast<int32_t>(eb[1]), b2 = static_cast<int32_t>(eb[2]);
+    for (int i = 0; i < count; ++i) {
+      int32_t w[3];
+      for (int k = 0; k < 3; ++k) w[k] = attr[k][i] * static_cast<int32_t>(zeta[k]);  // < 2^30
+      const int64_t v = smul32_wide_small(w[0], eo32[0]) + smul32_wide_small(w[1], eo32[1]) +
+                        smul32_wide_small(w[2], eo32[2]);
+      const int32_t w10 = w[1] - w[0], w20 = w[2] - w[0];
+      const int64_t dx = smul32_wide_small(w10, a1) + smul32_wide_small(w20, a2);
+      const int64_t dy = smul32_wide_small(w10, b1) + smul32_wide_small(w20, b2);
+      out[i] = {scale_wrap(v, sh), scale_wrap(dx, sh), scale_wrap(dy, sh)};
+    }
+  } else {
     for (int i = 0; i < count; ++i) {
       int64_t v = 0, dx = 0, dy = 0;
       for (int k = 0; k < 3; ++k) {
-        const auto w = weight(attr[k][i], zeta[k]);
-        v += mul(eo_[k], w);
-        dx += mul(ea_[k], w);
-        dy += mul(eb_[k], w);
+        const int64_t w = (int64_t{attr[k][i]} * zeta[k]) >> t;
+        v += eo[k] * w;
+        dx += ea[k] * w;
+        dy += eb[k] * w;
       }
       out[i] = {scale_wrap(v, sh), scale_wrap(dx, sh), scale_wrap(dy, sh)};
     }
-  };
-  if (t == 0) {  // every E term below 2^31 (any on-screen triangle): 32x32->64 products
-    int32_t eo32[3], ea32[3], eb32[3];
-    for (int k = 0; k < 3; ++k) {
-      eo32[k] = static_cast<int32_t>(eo[k]);
-      ea32[k] = static_cast<int32_t>(ea[k]);
-      eb32[k] = static_cast<int32_t>(eb[k]);
-    }
-    fill(eo32, ea32, eb32, [](int32_t at, uint32_t z) { return at * static_cast<int32_t>(z); },  // < 2^30
-         [](int32_t e_, int32_t w) { return smul32_wide_small(w, e_); });  // E small on small triangles
-  } else {
-    fill(eo, ea, eb, [t](int32_t at, uint32_t z) { return (int64_t{at} * z) >> t; },
-         [](int64_t e_, int64_t w) { return e_ * w; });
   }
   // D is affine, so over the triangle it lies between its vertex values area2 w_k / 2^sh.
   // A common shift that brings the largest into [2^15, 2^16) keeps the smallest >= 2^14 +

@@ -591,7 +591,8 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     ActiveTriangle& a = take_slot(f);  // built in place: every field is set below
     a.object = static_cast<uint8_t>(o);
     a.shading = static_cast<uint8_t>(so.shading);
-    setup_active(a, p.s, y);
+    const TriangleEdges edges = make_edges(p.s);  // for the walks and the planes
+    setup_active(a, p.s, edges, y);
     a.order = g * 8u + static_cast<uint32_t>(pi);
     const bool identity = !clipped;
     int32_t attr[3][4];  // per screen vertex of the piece, Q.15 (set_planes)
@@ -627,9 +628,9 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
       }
     }
     if (so.shading == Shading::gouraud) {
-      set_planes(a, p.s, attr, 4, f.tgt.affine, a.v.gouraud);
+      set_planes(a, p.s, edges, attr, 4, f.tgt.affine, a.v.gouraud);
     } else if (so.shading == Shading::phong) {
-      set_planes(a, p.s, attr, 3, f.tgt.affine, a.v.normal);
+      set_planes(a, p.s, edges, attr, 3, f.tgt.affine, a.v.normal);
     } else {
       a.v.flat = flat_colour;
       a.ox = a.oy = 0;

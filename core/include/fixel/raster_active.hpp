@@ -95,6 +95,9 @@ constexpr uint8_t kNoDShift = 0xFF;
 // With count == 4 (Gouraud: out[3] is the denominator, attr[k][3] = 2^15) also a.d_shift.
 void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3][4], int count,
                 bool affine, Plane* out) noexcept;
+// The same with the triangle's edges already made (make_edges(s)).
+void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdges& e,
+                const int32_t attr[3][4], int count, bool affine, Plane* out) noexcept;
 
 // A plane's value at the centre of pixel (x, y), modulo 2^32. (The always_inline helpers
 // here run once per entry and row or span; at -Os, the Cortex-M0 build, GCC would call them.)
@@ -112,6 +115,9 @@ inline int32_t edge_need(const ActiveTriangle& a, int i) noexcept { return (a.la
 // order, object or shading) from an oriented screen triangle. vertex_of_walk (if given)
 // receives the screen vertex whose data goes to index i of z and v.
 void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y,
+                  int vertex_of_walk[3] = nullptr) noexcept;
+// The same with the triangle's edges already made (make_edges(s)).
+void setup_active(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdges& e, int32_t y,
                   int vertex_of_walk[3] = nullptr) noexcept;
 
 // Moves an entry's edge walks to the next row.
