@@ -130,18 +130,17 @@ Vec3<Q16_16> eye_position(const ObjectXform& x, MeshPosition p) noexcept {
   const int16_t c[3] = {p.x.raw, p.y.raw, p.z.raw};
   Q16_16 r[3];
   for (int i = 0; i < 3; ++i) {
-    int64_t s = int64_t{x.modelview.m[i][3].raw} * 4096;  // translation, Q16 -> Q28
-    for (int j = 0; j < 3; ++j) s += smul32x16_wide(x.modelview.m[i][j].raw, c[j]);
+    const auto& m = x.modelview.m[i];
+    const int64_t s = int64_t{m[3].raw} * 4096 +  // translation, Q16 -> Q28
+                      dot3_32x16_wide(m[0].raw, m[1].raw, m[2].raw, c[0], c[1], c[2]);
     r[i] = Q16_16::from_raw(shift_round_sat32(s, 12));
   }
   return {r[0], r[1], r[2]};
 }
 
 Q16_16 eye_depth(const ObjectXform& x, MeshPosition p) noexcept {
-  int64_t s = int64_t{x.modelview.m[2][3].raw} * 4096;
-  s += smul32x16_wide(x.modelview.m[2][0].raw, p.x.raw);
-  s += smul32x16_wide(x.modelview.m[2][1].raw, p.y.raw);
-  s += smul32x16_wide(x.modelview.m[2][2].raw, p.z.raw);
+  const auto& m = x.modelview.m[2];
+  const int64_t s = int64_t{m[3].raw} * 4096 + dot3_32x16_wide(m[0].raw, m[1].raw, m[2].raw, p.x.raw, p.y.raw, p.z.raw);
   return Q16_16::from_raw(shift_round_sat32(s, 12));
 }
 
@@ -150,8 +149,7 @@ Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept {
   if (x.rigid) {  // a rotation (Q2.30) of a unit Q1.15 normal: Q3.45 -> Q2.30
     Q2_30 r[3];
     for (int i = 0; i < 3; ++i) {
-      const int64_t s = smul32x16_wide(x.normal_m[i][0], c[0]) + smul32x16_wide(x.normal_m[i][1], c[1]) +
-                        smul32x16_wide(x.normal_m[i][2], c[2]);
+      const int64_t s = dot3_32x16_wide(x.normal_m[i][0], x.normal_m[i][1], x.normal_m[i][2], c[0], c[1], c[2]);
       r[i] = Q2_30::from_raw(shift_round_sat32(s, 15));
     }
     return {r[0], r[1], r[2]};

@@ -41,6 +41,25 @@ TEST_CASE("portable 32x16->64 product equals the native one") {
     for (int16_t b : eb) CHECK(smul32x16_wide_portable(a, b) == static_cast<int64_t>(a) * b);
 }
 
+TEST_CASE("the 32x16 dot product from 16-bit halves equals the native one") {
+  std::mt19937_64 rng(31337);
+  auto i32 = [&] { return static_cast<int32_t>(static_cast<uint32_t>(rng())); };
+  auto i16 = [&] { return static_cast<int16_t>(static_cast<uint16_t>(rng())); };
+  auto native = [](int32_t a0, int32_t a1, int32_t a2, int16_t b0, int16_t b1, int16_t b2) {
+    return int64_t{a0} * b0 + int64_t{a1} * b1 + int64_t{a2} * b2;
+  };
+  for (int i = 0; i < 200000; ++i) {
+    const int32_t a0 = i32(), a1 = i32(), a2 = i32();
+    const int16_t b0 = i16(), b1 = i16(), b2 = i16();
+    REQUIRE(dot3_32x16_wide_portable(a0, a1, a2, b0, b1, b2) == native(a0, a1, a2, b0, b1, b2));
+    REQUIRE(dot3_32x16_wide(a0, a1, a2, b0, b1, b2) == native(a0, a1, a2, b0, b1, b2));
+  }
+  // The extremes: every product at its largest magnitude, of either sign.
+  for (int32_t a : {INT32_MIN, INT32_MAX, -1, 0xFFFF, -0x10000})
+    for (int16_t b : {int16_t{INT16_MIN}, int16_t{INT16_MAX}, int16_t{-1}})
+      CHECK(dot3_32x16_wide_portable(a, a, a, b, b, b) == native(a, a, a, b, b, b));
+}
+
 TEST_CASE("the small-operand product takes either path and equals the native one") {
   std::mt19937_64 rng(4242);
   for (int i = 0; i < 200000; ++i) {

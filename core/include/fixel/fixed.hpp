@@ -77,6 +77,21 @@ constexpr int64_t smul32x16_wide(int32_t a, int16_t b) noexcept {
   return kNoLongMultiply ? smul32x16_wide_portable(a, b) : static_cast<int64_t>(a) * b;
 }
 
+// a0 b0 + a1 b1 + a2 b2 exactly (the rows of the vertex transforms). On Cortex-M0 the high
+// and the low 16-bit halves' products are summed apart and combined once: six MULS and one
+// 64-bit shift instead of three 64-bit combines. |hi b| <= 2^30 and |lo b| < 2^31.
+constexpr int64_t dot3_32x16_wide_portable(int32_t a0, int32_t a1, int32_t a2, int16_t b0, int16_t b1,
+                                           int16_t b2) noexcept {
+  auto lo = [](int32_t a) { return static_cast<int32_t>(static_cast<uint32_t>(a) & 0xFFFFu); };
+  const int64_t hi_sum = int64_t{(a0 >> 16) * b0} + int64_t{(a1 >> 16) * b1} + int64_t{(a2 >> 16) * b2};
+  const int64_t lo_sum = int64_t{lo(a0) * b0} + int64_t{lo(a1) * b1} + int64_t{lo(a2) * b2};
+  return hi_sum * 65536 + lo_sum;
+}
+constexpr int64_t dot3_32x16_wide(int32_t a0, int32_t a1, int32_t a2, int16_t b0, int16_t b1, int16_t b2) noexcept {
+  return kNoLongMultiply ? dot3_32x16_wide_portable(a0, a1, a2, b0, b1, b2)
+                         : int64_t{a0} * b0 + int64_t{a1} * b1 + int64_t{a2} * b2;
+}
+
 constexpr int64_t smul32_wide(int32_t a, int32_t b) noexcept {
   return kNoLongMultiply ? smul32_wide_portable(a, b) : static_cast<int64_t>(a) * b;  // one SMULL / IMUL
 }
