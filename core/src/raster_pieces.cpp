@@ -30,26 +30,27 @@ int64_t floor_div_fast(int64_t n, int64_t d) noexcept {
   return floor_div(n, d);
 }
 
-// Walk of edge e from row y: see EdgeWalk. r = E at the centre of pixel 0 of row y.
+// Walk of edge e from row y: see EdgeWalk. r = E at the centre of pixel 0 of row y. (d = 16|A|
+// is the small operand of the products: below 2^15 for any triangle under 128 pixels tall.)
 EdgeWalk make_walk(const EdgeFn& e, int64_t r, int32_t need) noexcept {
   EdgeWalk w{};
   if (e.a > 0) {  // left: x = ceil((need - r) / d); per row the numerator drops by 16B
     const int64_t d = int64_t{e.a} * 16, n = need - r;
     const int64_t x = -floor_div_fast(-n, d);
     w.x = static_cast<int32_t>(x);
-    w.f = static_cast<int32_t>(d - 1 - (smul32_wide(static_cast<int32_t>(x), static_cast<int32_t>(d)) - n));
+    w.f = static_cast<int32_t>(d - 1 - (smul32_wide_small(static_cast<int32_t>(x), static_cast<int32_t>(d)) - n));
     const int64_t t = -int64_t{e.b} * 16, q = floor_div_fast(t, d);
     w.qs = static_cast<int32_t>(q);
-    w.rs = static_cast<int32_t>(t - smul32_wide(w.qs, static_cast<int32_t>(d)));
+    w.rs = static_cast<int32_t>(t - smul32_wide_small(w.qs, static_cast<int32_t>(d)));
     w.d = static_cast<int32_t>(d);
   } else {  // right: x = floor((r - need) / d) + 1; per row the numerator grows by 16B
     const int64_t d = -int64_t{e.a} * 16, m = r - need;
     const int64_t x = floor_div_fast(m, d);
     w.x = static_cast<int32_t>(x + 1);
-    w.f = static_cast<int32_t>(m - smul32_wide(static_cast<int32_t>(x), static_cast<int32_t>(d)));
+    w.f = static_cast<int32_t>(m - smul32_wide_small(static_cast<int32_t>(x), static_cast<int32_t>(d)));
     const int64_t t = int64_t{e.b} * 16, q = floor_div_fast(t, d);
     w.qs = static_cast<int32_t>(q);
-    w.rs = static_cast<int32_t>(t - smul32_wide(w.qs, static_cast<int32_t>(d)));
+    w.rs = static_cast<int32_t>(t - smul32_wide_small(w.qs, static_cast<int32_t>(d)));
     w.d = static_cast<int32_t>(d);
   }
   return w;
@@ -81,7 +82,7 @@ void setup_active(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdge
   if (horizontal >= 0) order[2] = horizontal;
   for (int i = 0; i < 3; ++i) {
     const EdgeFn& f = e.e[order[i]];
-    const int64_t r = int64_t{f.a} * 8 + smul32_wide(f.b, py) + f.c;
+    const int64_t r = int64_t{f.a} * 8 + smul32_wide_small(py, f.b) + f.c;
     if (i < walks) {
       a.walk[i] = make_walk(f, r, f.top_left ? 0 : 1);
     } else {

@@ -41,7 +41,7 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdges&
     ea[k] = int64_t{e.e[k].a} * 16;
     eb[k] = int64_t{e.e[k].b} * 16;
     // E_k at the origin's centre (16 o + 8 < 2^15): two exact 32x32->64 products.
-    eo[k] = smul32_wide(e.e[k].a, ox * 16 + 8) + smul32_wide(e.e[k].b, oy * 16 + 8) + e.e[k].c;
+    eo[k] = smul32_wide_small(ox * 16 + 8, e.e[k].a) + smul32_wide_small(oy * 16 + 8, e.e[k].b) + e.e[k].c;
     const uint64_t mk[3] = {magnitude64(eo[k]), magnitude64(ea[k]), magnitude64(eb[k])};
     for (const uint64_t v : mk) m = v > m ? v : m;
   }
