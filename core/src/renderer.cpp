@@ -512,7 +512,9 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   ShadeSlot* slot[3] = {nullptr, nullptr, nullptr};
   bool hit[3] = {false, false, false};
   uint16_t cached[3][3];
-  uint32_t src_z[3] = {0, 0, 0};  // unclipped: source vertex k's depth, from the piece
+  // Not zero-initialised (a memset call each on M0 -Os): every element is written before it
+  // is read, on the paths that read it.
+  uint32_t src_z[3];  // unclipped: source vertex k's depth, from the piece
   if (!clipped) {
     for (int k = 0; k < 3; ++k) {
       int j = 0;  // the source vertex of piece vertex k (identity weights, maybe reordered)
@@ -551,8 +553,8 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
       }
     }
   }
-  uint16_t src_color[3][3] = {};
-  int16_t src_q15[3][3] = {};  // Phong, unclipped: the source normals for set_planes
+  uint16_t src_color[3][3];  // Gouraud: the source vertices' colours
+  int16_t src_q15[3][3];     // Phong, unclipped: the source normals for set_planes
   if (so.shading == Shading::flat) {
     eyes();
     const Vec3<Q16_16> c{Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].x.raw} + eye[1].x.raw + eye[2].x.raw) / 3)),

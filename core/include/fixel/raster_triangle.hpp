@@ -51,12 +51,9 @@ struct EdgeFn {
 
 // Edge from vertex i to vertex j.
 constexpr EdgeFn make_edge(const ScreenVertex& vi, const ScreenVertex& vj) noexcept {
-  EdgeFn e;
-  e.a = vi.y_q4 - vj.y_q4;
-  e.b = vj.x_q4 - vi.x_q4;
-  e.c = -(smul32_wide_small(e.a, vi.x_q4) + smul32_wide_small(e.b, vi.y_q4));
-  e.top_left = e.a > 0 || (e.a == 0 && e.b > 0);
-  return e;
+  const int32_t a = vi.y_q4 - vj.y_q4, b = vj.x_q4 - vi.x_q4;
+  // Built whole (no default-initialised copy first: a memset call per edge on M0 -Os).
+  return EdgeFn{a, b, -(smul32_wide_small(a, vi.x_q4) + smul32_wide_small(b, vi.y_q4)), a > 0 || (a == 0 && b > 0)};
 }
 
 // The three edges of an oriented triangle, edge k opposite vertex k:
