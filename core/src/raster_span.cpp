@@ -255,34 +255,72 @@ NormalRun normal_run(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t n) 
   return r;
 }
 
-// rsqrt_q(x, 60) (rsqrt.hpp) bit for bit, with the constant-shift roundings written out so
-// the per-pixel path has no variable 64-bit shifts in its Newton steps (tests/unit/
-// raster_span.cpp checks the equality over random inputs).
-inline ScaleFactor rsqrt60(uint64_t x) noexcept {
-  if (x == 0) return {0, 0};
-  const int k = __builtin_clzll(x) & ~1;
-  const uint32_t u = static_cast<uint32_t>((x << k) >> 32);
-  uint32_t y = static_cast<uint32_t>(detail::kRsqrtSeed.v[(u >> 25) - 32]) << 15;
-  for (int step = 0; step < 2; ++step) {
-    const uint32_t t = static_cast<uint32_t>((umul32_wide(u, y) + (uint64_t{1} << 31)) >> 32);
-    const uint32_t w = static_cast<uint32_t>((umul32_wide(t, y) + (uint64_t{1} << 29)) >> 30);
-    const uint32_t z = (3u << 30) - w;
-    y = static_cast<uint32_t>((umul32_wide(y, z) + (uint64_t{1} << 30)) >> 31);
+// 2^29 / sqrt(u / 2^32) for u in [2^30, 2^32): Q1.29 in [2^29, 2^30], so that it multiplies
+// signed values without a clamp. Seed (Q2.30): linear between 193 knots at u = j / 256,
+// j = 64 .. 256 (Q1.15; the first, 2.0, stored as 65535), within 2.3e-5 of the rsqrt
+// (h^2 / 8 max |f'' / f| = 2^-19 * 12 at u = 1/4, plus the knot rounding); then one Newton
+// step y <- y (3 - u y^2) / 2 (error -1.5 e^2 = 8e-10) with the products rounded. Measured
+// over every u: relative error in [-1.9e-9, 1.4e-9] (tests/unit/raster_span.cpp checks random
+// inputs against 2.5e-9). 386 bytes of table, four multiplies (one 32-bit, three 32x32->64).
+struct RsqrtKnots {
+  uint16_t v[193];
+};
+constexpr RsqrtKnots make_rsqrt_knots() noexcept {
+  RsqrtKnots t{};
+  for (uint32_t j = 0; j < 193; ++j) {
+    // round(2^15 sqrt(256 / (j + 64))) = round(sqrt(2^38 / (j + 64))), from the square root
+    // of four times that, truncated, then halved with rounding (as make_rsqrt_seed).
+    const uint64_t r = detail::isqrt64((uint64_t{1} << 40) / (j + 64));
+    const uint64_t k = (r + 1) / 2;
+    t.v[j] = static_cast<uint16_t>(k > 65535 ? 65535 : k);
   }
-  return {y > (1u << 31) ? (1u << 31) : y, 32 - k / 2 - 30};
+  return t;
+}
+constexpr RsqrtKnots kRsqrtKnots = make_rsqrt_knots();
+
+inline uint32_t rsqrt_mant1(uint32_t u) noexcept {
+  const uint32_t j = (u >> 24) - 64, f = (u >> 8) & 0xFFFFu;
+  const uint32_t a = kRsqrtKnots.v[j], b = kRsqrtKnots.v[j + 1];
+  const uint32_t y = (a << 15) - (((a - b) * f) >> 1);  // a - b <= 2^9: the product < 2^25
+  const uint32_t t = static_cast<uint32_t>((umul32_wide(u, y) + (uint64_t{1} << 31)) >> 32);
+  const uint32_t w = static_cast<uint32_t>((umul32_wide(t, y) + (uint64_t{1} << 29)) >> 30);
+  const uint32_t z = (3u << 30) - w;  // 3 - u y^2, Q2.30
+  return static_cast<uint32_t>((umul32_wide(y, z) + (uint64_t{1} << 31)) >> 32);  // y z / 2
 }
 
-// mul_scale(v, 29, r, 30) with the same rounding and saturation, without its general-case
-// branches: the span loop's cosines (one exact 32x32->64 product, no __aeabi_lmul on M0).
-inline int32_t cos_of(int32_t v, ScaleFactor r) noexcept {
-  const int sh = 29 + r.exp;
-  if (sh <= 0) return mul_scale(v, 29, r, 30);
-  if (sh >= 63) return 0;
-  const bool neg = v < 0;
-  const uint32_t mag = neg ? 0u - static_cast<uint32_t>(v) : static_cast<uint32_t>(v);
-  const uint64_t q = (umul32_wide(mag, r.mant) + (uint64_t{1} << (sh - 1))) >> sh;
-  const int32_t m = q > static_cast<uint64_t>(INT32_MAX) ? INT32_MAX : static_cast<int32_t>(q);
-  return neg ? -m : m;
+// The low 32 bits of v >> s for s in [2, 30]. 32-bit targets use the halves: there a 64-bit
+// shift by a variable is a library call (Cortex-M0) or a branchy sequence; the same value.
+inline uint32_t low32_shr(int64_t v, int s) noexcept {
+#if defined(__LP64__) || defined(_WIN64)
+  return static_cast<uint32_t>(static_cast<uint64_t>(v) >> s);
+#else
+  const uint64_t w = static_cast<uint64_t>(v);
+  return (static_cast<uint32_t>(w) >> s) | (static_cast<uint32_t>(w >> 32) << (32 - s));
+#endif
+}
+
+// The cosines' common factor at one pixel, from |u|^2 (Q60, u in Q30 units): with the even
+// shift k that puts |u|^2 << k in [2^62, 2^64), u' = u 2^(k/2) has |u'| in [2^31, 2^32), so
+// a dot d = u.l (Q60, |l| = 1 in Q2.30) gives d' = d 2^(k/2) >> 32 = d >> shift with
+// |d'| <= |l| <= 2^30 + 2 and 30 significant bits, and cos = d' mant / 2^29 in Q2.30.
+struct CosScale {
+  int32_t mant;  // 2^61 / |u'| (rsqrt_mant1 of the top 32 bits of |u'|^2); 0: no direction
+  int shift;     // 32 - k / 2, in [2, 30]
+};
+inline CosScale cos_scale(int64_t len2_q60) noexcept {
+  const uint64_t x = static_cast<uint64_t>(len2_q60);
+  // Covered pixels have |u|^2 < 3 * 2^58 (components < 2^29). Below 4 (or negative: a
+  // modular difference on a degenerate entry) or from 2^60 on there is no usable direction:
+  // every cosine is 0 (mant 0).
+  if (x - 4u >= (uint64_t{1} << 60) - 4u) return {0, 2};
+  const int k = __builtin_clzll(x) & ~1;  // [4, 60]
+  return {static_cast<int32_t>(rsqrt_mant1(static_cast<uint32_t>((x << k) >> 32))), 32 - k / 2};
+}
+// dot / |u| in Q2.30 (rounded half up) for a dot (Q60) of u with a unit Q2.30 vector. A dot
+// outside |u| |l| (a degenerate entry) gives some value modulo 2^32, without UB.
+inline int32_t cos_at(int64_t dot_q60, CosScale s) noexcept {
+  const int32_t d = static_cast<int32_t>(low32_shr(dot_q60, s.shift));
+  return static_cast<int32_t>((smul32_wide(d, s.mant) + (int64_t{1} << 28)) >> 29);
 }
 
 // Modular int64 arithmetic for the forward differences below. The normal's components are
@@ -302,13 +340,18 @@ inline int64_t dot_q30(const int32_t u[3], const Vec3<Q2_30>& l) noexcept {
   return wrap_dot(u, v);
 }
 
+// 1 - N.H for Blinn, modulo 2^32 (no overflow when a degenerate entry's cosine is far out).
+inline int32_t blinn_u_q30(int32_t nh_q30) noexcept {
+  return static_cast<int32_t>((1u << 30) - static_cast<uint32_t>(nh_q30));
+}
+
 // One light, the common case: the same arithmetic as the loop below with every difference in
 // a register (the general loop keeps them in arrays).
 template <bool kBlinn, class W>
 void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t x0, int32_t x1,
                            const W& out) noexcept {
   const FastLight& lt = fs.light[0];
-  const SpecTable& spec = *fs.spec;
+  const SpecCursor spec = fs.spec->cursor();
   int64_t dl = dot_q30(run.u0, lt.l);
   int64_t dx = dot_q30(run.u0, kBlinn ? lt.h : fs.v);  // N.H (Blinn) or N.V (Phong)
   int64_t uu = wrap_dot(run.u0, run.u0);
@@ -322,18 +365,21 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
     d1 = wrap_add(wrap_add(udu, udu), dudu);
     d2 = wrap_add(dudu, dudu);
   }
-  const uint32_t b0 = one_light_base(fs.base[0]), b1 = one_light_base(fs.base[1]),
-                 b2 = one_light_base(fs.base[2]);
+  const uint32_t b0 = base8_q16(fs.base[0]), b1 = base8_q16(fs.base[1]), b2 = base8_q16(fs.base[2]);
   for (int32_t x = x0;;) {
-    const ScaleFactor r = rsqrt60(static_cast<uint64_t>(uu < 0 ? 0 : uu));
-    FastAccum acc{{b0, b1, b2}};
-    const int32_t cl = cos_of(static_cast<int32_t>(dl >> 31), r);
-    if (cl > 0) {
-      const int32_t cx = cos_of(static_cast<int32_t>(dx >> 31), r);
-      const int32_t u = kBlinn ? (1 << 30) - cx : phong_u_q30(cl, cx, lt.lv_q30);
-      fast_add_first(acc, lt, cl, spec.lookup(u));
+    uint32_t c[3] = {b0, b1, b2};  // U8.16
+    if (dl > 0) {  // N.L <= 0 gives cos <= 0: no rsqrt needed for the base alone
+      const CosScale s = cos_scale(uu);
+      const int32_t cl = cos_at(dl, s);
+      if (cl > 0) {
+        add_diffuse8(c, lt, cl);
+        const int32_t cx = cos_at(dx, s);
+        const uint32_t sp = spec(kBlinn ? blinn_u_q30(cx) : phong_u_q30(cl, cx, lt.lv_q30));
+        if (sp != 0) add_specular8(c, lt, sp);
+      }
     }
-    out.put(x, finish8(acc.c[0]), finish8(acc.c[1]), finish8(acc.c[2]));
+    finish8(c);
+    out.put(x, c[0], c[1], c[2]);
     if (++x == x1) break;
     // Step to x (never past the run's last pixel: the bounds hold only inside).
     dl = wrap_add(dl, ddl);
@@ -375,6 +421,8 @@ void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t y, 
   const int64_t dudu = wrap_dot(run.du, run.du);
   int64_t d1 = wrap_add(wrap_add(udu, udu), dudu);
   const int64_t d2 = wrap_add(dudu, dudu);
+  const SpecCursor spec = fs.spec->cursor();
+  const uint32_t b0 = base8_q16(fs.base[0]), b1 = base8_q16(fs.base[1]), b2 = base8_q16(fs.base[2]);
   for (int32_t x = x0; x < x1; ++x) {
     if (x != x0) {  // step to x (never past the run's last pixel: the bounds hold only inside)
       for (int i = 0; i < nl; ++i) {
@@ -385,18 +433,20 @@ void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t y, 
       uu = wrap_add(uu, d1);
       d1 = wrap_add(d1, d2);
     }
-    const ScaleFactor r = rsqrt60(static_cast<uint64_t>(uu < 0 ? 0 : uu));
-    FastAccum acc = fast_begin(fs);
-    const int32_t nv = blinn ? 0 : cos_of(static_cast<int32_t>(dv >> 31), r);
+    const CosScale s = cos_scale(uu);
+    uint32_t acc[3] = {b0, b1, b2};  // U8.16
+    const int32_t nv = blinn ? 0 : cos_at(dv, s);
     for (int i = 0; i < nl; ++i) {
-      const int32_t cl = cos_of(static_cast<int32_t>(dl[i] >> 31), r);
+      const int32_t cl = cos_at(dl[i], s);
       if (cl > 0) {
-        const int32_t u = blinn ? (1 << 30) - cos_of(static_cast<int32_t>(dh[i] >> 31), r)
-                                : phong_u_q30(cl, nv, fs.light[i].lv_q30);
-        fast_add(acc, fs.light[i], cl, fs.spec->lookup(u));
+        const FastLight& lt = fs.light[i];
+        add_diffuse8(acc, lt, cl);
+        const uint32_t sp = spec(blinn ? blinn_u_q30(cos_at(dh[i], s)) : phong_u_q30(cl, nv, lt.lv_q30));
+        if (sp != 0) add_specular8(acc, lt, sp);
       }
     }
-    out.put(x, finish8(acc.c[0]), finish8(acc.c[1]), finish8(acc.c[2]));
+    finish8(acc);
+    out.put(x, acc[0], acc[1], acc[2]);
   }
 }
 
@@ -432,7 +482,10 @@ void shade_phong_general(const SpanContext& c, const ActiveTriangle& a, int32_t 
 
 }  // namespace
 
-ScaleFactor rsqrt_q60(uint64_t x) noexcept { return rsqrt60(x); }
+uint32_t span_rsqrt_mant(uint32_t u) noexcept { return rsqrt_mant1(u); }
+int32_t span_cos_q30(int64_t dot_q60, int64_t len2_q60) noexcept {
+  return cos_at(dot_q60, cos_scale(len2_q60));
+}
 
 bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x0,
                  int32_t* x1) noexcept {

@@ -1,27 +1,78 @@
-// Span-loop primitives: the specialised rsqrt equals rsqrt_q bit for bit, spans and depth of
-// an active triangle, and to_8bit rounding.
+// Span-loop primitives: the Phong loop's rsqrt and cosine against exact values, spans and
+// depth of an active triangle, and to_8bit rounding.
 #include <algorithm>
+#include <cmath>
 #include <random>
+#include <vector>
 
 #include "fixel/raster_span.hpp"
 #include "fixel_catch.hpp"
 
 using namespace fixel;
 
-TEST_CASE("rsqrt_q60 is rsqrt_q(x, 60) bit for bit") {
+TEST_CASE("span_rsqrt_mant: 2^29 / sqrt(u / 2^32) within 2.5e-9") {
   std::mt19937_64 rng(2024);
-  int checked = 0;
-  for (int i = 0; i < 200000; ++i) {
-    // Random magnitudes over the whole 63-bit range, biased to the span loop's 2^58..2^62.
-    const int bits = i % 3 == 0 ? static_cast<int>(rng() % 63) + 1 : 58 + static_cast<int>(rng() % 4);
-    const uint64_t x = (rng() >> (64 - bits)) | (uint64_t{1} << (bits - 1));
-    const ScaleFactor a = rsqrt_q60(x), b = rsqrt_q(x, 60);
-    REQUIRE(a.mant == b.mant);
-    REQUIRE(a.exp == b.exp);
-    ++checked;
+  std::vector<uint32_t> us = {1u << 30, (1u << 30) + 1, 0xFFFFFFFFu, 0xFFFFFF00u};
+  for (uint32_t j = 64; j < 256; ++j) {  // both sides of every knot
+    us.push_back(j << 24);
+    us.push_back((j << 24) - 1);
+    us.push_back((j << 24) + (1u << 23));
   }
-  CHECK(rsqrt_q60(0).mant == 0);
-  CHECK(checked == 200000);
+  for (int i = 0; i < 400000; ++i) us.push_back((1u << 30) + static_cast<uint32_t>(rng() % (3ull << 30)));
+  double worst = 0;
+  for (const uint32_t u : us) {
+    if (u < (1u << 30)) continue;
+    const uint32_t y = span_rsqrt_mant(u);
+    const long double exact = std::ldexp(1.0L, 45) / std::sqrt(static_cast<long double>(u));
+    const double rel = static_cast<double>(y / exact - 1);
+    worst = std::max(worst, std::fabs(rel));
+    REQUIRE(std::fabs(rel) < 2.5e-9);
+    REQUIRE(y <= (1u << 30));  // fits the signed multiply of the cosines
+  }
+  INFO("worst relative error " << worst);
+  CHECK(worst > 1e-10);  // the check above saw real values
+}
+
+TEST_CASE("span_cos_q30: dot / |u| from the forward-differenced Q60 values") {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> un(-1.0, 1.0);
+  auto unit_q30 = [&](int32_t out[3]) {
+    double v[3], l2 = 0;
+    do {
+      l2 = 0;
+      for (double& c : v) {
+        c = un(rng);
+        l2 += c * c;
+      }
+    } while (l2 < 0.01 || l2 > 1);
+    for (int k = 0; k < 3; ++k) out[k] = static_cast<int32_t>(std::lround(v[k] / std::sqrt(l2) * 1073741824.0));
+  };
+  int64_t worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    int32_t l[3], u[3];
+    unit_q30(l);
+    // Normals of every scale the planes give, components < 2^29.
+    const int bits = 8 + static_cast<int>(rng() % 22);  // |u| up to 2^29
+    for (int32_t& c : u) c = static_cast<int32_t>(static_cast<int64_t>(rng() % (2ull << bits)) - (1ll << bits));
+    int64_t dot = 0, len2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      dot += int64_t{u[k]} * l[k];
+      len2 += int64_t{u[k]} * u[k];
+    }
+    if (len2 < 4) continue;
+    const long double exact = static_cast<long double>(dot) / std::sqrt(static_cast<long double>(len2));
+    const int64_t err = std::llabs(span_cos_q30(dot, len2) - static_cast<int64_t>(std::llround(exact)));
+    worst = std::max(worst, err);
+    REQUIRE(err <= 6);  // ulp of Q2.30: 2 from the dot's 30 bits, 2 from the rsqrt, rounding
+  }
+  INFO("worst error " << worst << " ulp");
+  CHECK(worst >= 1);
+  // No direction: |u|^2 below 4, from 2^60 on, or negative (a degenerate entry's modular sums).
+  CHECK(span_cos_q30(1ll << 40, 3) == 0);
+  CHECK(span_cos_q30(1ll << 59, 1ll << 60) == 0);
+  CHECK(span_cos_q30(1ll << 40, -(1ll << 50)) == 0);
+  CHECK(std::abs(span_cos_q30(1ll << 59, (1ll << 60) - 1) - (1 << 29)) <= 2);  // inside: 0.5
+  CHECK(std::abs(span_cos_q30(-(1ll << 31), 4) + (1 << 30)) <= 2);  // the shortest: cos -1
 }
 
 TEST_CASE("to_8bit rounds UQ1.15 to 8 bits") {

@@ -1,7 +1,9 @@
 // fixel/lighting_fast.hpp: the per-pixel fast path of the lighting model for the span loop.
 //
 // Owns: FastShading / FastLight (the per-material, per-light setup, built once per object by
-// make_fast_shading), and the three inline per-pixel steps fast_begin, fast_add, fast_finish.
+// make_fast_shading), the three inline per-pixel steps fast_begin, fast_add, fast_finish
+// (UQ1.15 out: Gouraud vertices), and the span loops' 8-bit-scale steps base8_q16,
+// add_diffuse8, add_specular8, finish8 (raster_span.cpp, which has its own rsqrt and cosines).
 // Valid for an infinite viewer and directional lights only (make_fast_shading returns false
 // otherwise: use shade() from lighting.hpp). The result is the same model as shade().
 //
@@ -81,18 +83,6 @@ inline void fast_add(FastAccum& a, const FastLight& l, int32_t cos_nl_q30,
   a.c[1] = add_sat(a.c[1], light_term(l.kd[1], l.ks[1], c15, spec_q16));
   a.c[2] = add_sat(a.c[2], light_term(l.kd[2], l.ks[2], c15, spec_q16));
 }
-// The same for the first light onto a base clamped to 2^25 (one_light_base): the sum stays
-// below 2^29, so no saturation is needed, and finish8 gives the same 8 bits as from the
-// unclamped base (every value >= 2^24 is 255).
-constexpr uint32_t one_light_base(uint32_t base) noexcept { return base > (1u << 25) ? 1u << 25 : base; }
-inline void fast_add_first(FastAccum& a, const FastLight& l, int32_t cos_nl_q30,
-                           uint32_t spec_q16) noexcept {
-  const uint32_t c15 = cos_q15(cos_nl_q30);
-  a.c[0] += light_term(l.kd[0], l.ks[0], c15, spec_q16);
-  a.c[1] += light_term(l.kd[1], l.ks[1], c15, spec_q16);
-  a.c[2] += light_term(l.kd[2], l.ks[2], c15, spec_q16);
-}
-
 inline Rgb15 fast_finish(const FastAccum& a) noexcept {
   auto q = [](uint32_t c) {
     const uint32_t v = (c >> 9) + ((c >> 8) & 1u);  // Q8.24 -> Q1.15, rounded half up
@@ -101,10 +91,53 @@ inline Rgb15 fast_finish(const FastAccum& a) noexcept {
   return {q(a.c[0]), q(a.c[1]), q(a.c[2])};
 }
 
-// fast_finish then to_8bit in one rounding: a channel Q8.24 -> 0..255 (half up, clamped).
-inline uint32_t finish8(uint32_t c) noexcept {
-  const uint32_t v = c > (1u << 24) ? (1u << 24) : c;
-  return ((v >> 8) * 255u + 32768u) >> 16;  // Q.16 * 255 < 2^24
+// The span loops' accumulate, in the 8-bit scale: a channel as U8.16 (255 << 16 is full
+// intensity), so that the last step is a clamp and a shift. The factor 255 goes onto the two
+// per-pixel scalars (cosine, specular) instead of the six per-channel coefficients, which
+// stay the UQ4.12 of FastLight:
+//   cos8_q9(c)  = round(cos 255 2^9)   <= 130561 (cos <= 1 + 2^-29)  - "U8.9 per unit Ip*K"
+//   spec8_q9(s) = round(s 255 2^9 / 2^16) <= 130559
+//   terms       kd cos8 >> 5 and ks spec8 >> 5: UQ4.12 * U8.9 = U8.21 (< 2^32 with
+//                 Ip*K < 8) -> U8.16, each < 2^27, so a light adds < 2^28.
+// Errors: each rounded scalar is within 2^-10 of a unit, times Ip*K < 8: <= 0.008/255 per
+// term; the truncating shifts < 2^-16 each. With at most kMaxLights = 8 lights and the base
+// below 2^25 the sum stays below 2^32: no saturation.
+inline uint32_t cos8_q9(int32_t cos_nl_q30) noexcept {  // cos_nl_q30 > 0
+  return ((static_cast<uint32_t>(cos_nl_q30) >> 7) * 255u + (1u << 13)) >> 14;
+}
+inline uint32_t spec8_q9(uint32_t spec_q16) noexcept { return (spec_q16 * 255u + 64u) >> 7; }
+// Ie + Ia Ka (Q8.24) as U8.16 with the final rounding's + 0.5 folded in: b 255 / 256 =
+// b - b / 256, rounded (a truncated b / 256 would bias every pixel by -0.002 / 255). Clamped
+// to 2^25 first (every value >= 2^24 is 255 anyway): <= 2^25 - 2^17 + 2^15.
+constexpr uint32_t base8_q16(uint32_t base_q24) noexcept {
+  const uint32_t b = base_q24 > (1u << 25) ? 1u << 25 : base_q24;
+  return b - ((b + 128u) >> 8) + (1u << 15);
+}
+
+// One light onto U8.16 channels, in two parts: the diffuse term for cos_nl_q30 = N.L (> 0),
+// and the specular one for spec_q16 = the table result (Q0.16), which the span loops skip
+// where it is 0 (most pixels: beyond the table's cut-off).
+inline void add_diffuse8(uint32_t c[3], const FastLight& l, int32_t cos_nl_q30) noexcept {
+  const uint32_t c8 = cos8_q9(cos_nl_q30);
+  c[0] += (l.kd[0] * c8) >> 5;
+  c[1] += (l.kd[1] * c8) >> 5;
+  c[2] += (l.kd[2] * c8) >> 5;
+}
+inline void add_specular8(uint32_t c[3], const FastLight& l, uint32_t spec_q16) noexcept {
+  const uint32_t s8 = spec8_q9(spec_q16);
+  c[0] += (l.ks[0] * s8) >> 5;
+  c[1] += (l.ks[1] * s8) >> 5;
+  c[2] += (l.ks[2] * s8) >> 5;
+}
+// The 8 bits of accumulated U8.16 channels (+ 0.5 already in the base), in place: clamped to
+// 255, with one test for the three (a channel reaches 2^24 only in bright highlights).
+inline void finish8(uint32_t c[3]) noexcept {
+  if (((c[0] | c[1] | c[2]) >> 24) != 0) {
+    for (int i = 0; i < 3; ++i) c[i] = c[i] > 0xFFFFFFu ? 0xFFFFFFu : c[i];
+  }
+  c[0] >>= 16;
+  c[1] >>= 16;
+  c[2] >>= 16;
 }
 
 // The whole fast path for a unit normal (Gouraud vertices, tests).

@@ -36,8 +36,11 @@ constexpr uint8_t to_8bit(uint32_t c15) noexcept {
   return static_cast<uint8_t>(v > 255u ? 255u : v);
 }
 
-// rsqrt_q(x, 60) of rsqrt.hpp, bit-identical, specialised for the Phong span loop.
-ScaleFactor rsqrt_q60(uint64_t x) noexcept;
+// The Phong span loop's per-pixel primitives (for tests): 2^29 / sqrt(u / 2^32) for u in
+// [2^30, 2^32) (Q1.29, relative error < 2.5e-9), and dot / |u| in Q2.30 from u.l (Q60, l a
+// unit Q2.30 vector) and |u|^2 (Q60, < 2^60; outside [4, 2^60) the result is 0).
+uint32_t span_rsqrt_mant(uint32_t u) noexcept;
+int32_t span_cos_q30(int64_t dot_q60, int64_t len2_q60) noexcept;
 
 // Covered pixels [*x0, *x1) of the triangle on its current row, within [xmin, xmax).
 bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x0,

@@ -149,6 +149,26 @@ constexpr int bit_length(uint32_t v) noexcept {
 
 }  // namespace spec_detail
 
+// SpecTable::lookup with the table's fields by value: the span loop takes one per span (its
+// pixel stores may alias the table, so the fields would otherwise be reloaded per pixel).
+struct SpecCursor {
+  const uint16_t* v;
+  uint32_t half;      // 2^sh / 2, the rounding of up
+  uint32_t up_limit;
+  uint32_t m;
+  uint32_t sh;
+
+  constexpr uint32_t operator()(int32_t u_q30) const noexcept {
+    if (u_q30 <= 0) return v[0];
+    const uint32_t up = (static_cast<uint32_t>(u_q30) + half) >> sh;
+    if (up >= up_limit) return 0;
+    const uint32_t pos = up * m;
+    const uint32_t i = pos >> 24, fr = (pos >> 8) & 0xFFFFu;
+    const uint32_t a = v[i], b = v[i + 1];
+    return a - (((a - b) * fr + 0x8000u) >> 16);
+  }
+};
+
 struct SpecTable {
   static constexpr int kEntries = 256;
   static constexpr uint32_t kMinExponentQ16 = 1u << 16;     // n = 1
@@ -163,16 +183,8 @@ struct SpecTable {
 
   // x^n as Q0.16 (65535 ~ 1.0) from u = 1 - x in Q2.30. u <= 0 (x >= 1) gives v[0];
   // u >= 1 (x <= 0) gives 0. Monotonic non-increasing in u.
-  constexpr uint32_t lookup(int32_t u_q30) const noexcept {
-    if (u_q30 <= 0) return v[0];
-    const uint32_t u = static_cast<uint32_t>(u_q30);
-    const uint32_t up = (u + ((1u << sh) >> 1)) >> sh;
-    if (up >= up_limit) return 0;
-    const uint32_t pos = up * m;
-    const uint32_t i = pos >> 24, fr = (pos >> 8) & 0xFFFFu;
-    const uint32_t a = v[i], b = v[i + 1];
-    return a - (((a - b) * fr + 0x8000u) >> 16);
-  }
+  constexpr uint32_t lookup(int32_t u_q30) const noexcept { return cursor()(u_q30); }
+  constexpr SpecCursor cursor() const noexcept { return {v, (1u << sh) >> 1, up_limit, m, sh}; }
 };
 
 // Builds the table for exponent n = n_q16 / 65536, clamped to [1, 2000]. Integer arithmetic
