@@ -290,7 +290,7 @@ inline uint32_t rsqrt_mant1(uint32_t u) noexcept {
 
 // The low 32 bits of v >> s for s in [2, 30]. 32-bit targets use the halves: there a 64-bit
 // shift by a variable is a library call (Cortex-M0) or a branchy sequence; the same value.
-inline uint32_t low32_shr(int64_t v, int s) noexcept {
+__attribute__((always_inline)) inline uint32_t low32_shr(int64_t v, int s) noexcept {
 #if defined(__LP64__) || defined(_WIN64)
   return static_cast<uint32_t>(static_cast<uint64_t>(v) >> s);
 #else
@@ -307,18 +307,33 @@ struct CosScale {
   int32_t mant;  // 2^61 / |u'| (rsqrt_mant1 of the top 32 bits of |u'|^2); 0: no direction
   int shift;     // 32 - k / 2, in [2, 30]
 };
-inline CosScale cos_scale(int64_t len2_q60) noexcept {
+__attribute__((always_inline)) inline CosScale cos_scale(int64_t len2_q60) noexcept {
   const uint64_t x = static_cast<uint64_t>(len2_q60);
   // Covered pixels have |u|^2 < 3 * 2^58 (components < 2^29). Below 4 (or negative: a
   // modular difference on a degenerate entry) or from 2^60 on there is no usable direction:
   // every cosine is 0 (mant 0).
   if (x - 4u >= (uint64_t{1} << 60) - 4u) return {0, 2};
+#if defined(__LP64__) || defined(_WIN64)
   const int k = __builtin_clzll(x) & ~1;  // [4, 60]
-  return {static_cast<int32_t>(rsqrt_mant1(static_cast<uint32_t>((x << k) >> 32))), 32 - k / 2};
+  const uint32_t top = static_cast<uint32_t>((x << k) >> 32);
+#else  // the same on 32-bit halves (no 64-bit shift by a variable: a library call on M0)
+  const uint32_t hi = static_cast<uint32_t>(x >> 32), lo = static_cast<uint32_t>(x);
+  int k = 0;
+  uint32_t top = 0;
+  if (hi != 0) {  // hi < 2^28: k in [4, 30]
+    k = __builtin_clz(hi) & ~1;
+    top = (hi << k) | (lo >> (32 - k));
+  } else {  // lo >= 4: k in [32, 60]
+    const int k2 = __builtin_clz(lo) & ~1;
+    k = 32 + k2;
+    top = lo << k2;
+  }
+#endif
+  return {static_cast<int32_t>(rsqrt_mant1(top)), 32 - k / 2};
 }
 // dot / |u| in Q2.30 (rounded half up) for a dot (Q60) of u with a unit Q2.30 vector. A dot
 // outside |u| |l| (a degenerate entry) gives some value modulo 2^32, without UB.
-inline int32_t cos_at(int64_t dot_q60, CosScale s) noexcept {
+__attribute__((always_inline)) inline int32_t cos_at(int64_t dot_q60, CosScale s) noexcept {
   const int32_t d = static_cast<int32_t>(low32_shr(dot_q60, s.shift));
   return static_cast<int32_t>((smul32_wide(d, s.mant) + (int64_t{1} << 28)) >> 29);
 }
@@ -341,7 +356,7 @@ inline int64_t dot_q30(const int32_t u[3], const Vec3<Q2_30>& l) noexcept {
 }
 
 // 1 - N.H for Blinn, modulo 2^32 (no overflow when a degenerate entry's cosine is far out).
-inline int32_t blinn_u_q30(int32_t nh_q30) noexcept {
+__attribute__((always_inline)) inline int32_t blinn_u_q30(int32_t nh_q30) noexcept {
   return static_cast<int32_t>((1u << 30) - static_cast<uint32_t>(nh_q30));
 }
 

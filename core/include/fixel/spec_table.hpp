@@ -158,7 +158,7 @@ struct SpecCursor {
   uint32_t m;
   uint32_t sh;
 
-  constexpr uint32_t operator()(int32_t u_q30) const noexcept {
+  __attribute__((always_inline)) constexpr uint32_t operator()(int32_t u_q30) const noexcept {
     if (u_q30 <= 0) return v[0];
     const uint32_t up = (static_cast<uint32_t>(u_q30) + half) >> sh;
     if (up >= up_limit) return 0;
