@@ -246,7 +246,7 @@ struct NormalRun {
   int32_t u0[3], du[3];
 };
 
-NormalRun normal_run(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t n) noexcept {
+inline NormalRun normal_run(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t n) noexcept {
   NormalRun r{};
   for (int c = 0; c < 3; ++c) {
     r.u0[c] = static_cast<int32_t>(plane_at(a.v.normal[c], a, x0, y));  // modulo 2^32
@@ -389,7 +389,7 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
       if (cl > 0) {
         add_diffuse8(c, lt, cl);
         const int32_t cx = cos_at(dx, s);
-        const uint32_t sp = spec(kBlinn ? blinn_u_q30(cx) : phong_u_q30(cl, cx, lt.lv_q30));
+        const uint32_t sp = kBlinn ? spec(blinn_u_q30(cx)) : spec(phong_u_wide(cl, cx, lt.lv_q30));
         if (sp != 0) add_specular8(c, lt, sp);
       }
     }
@@ -456,7 +456,7 @@ void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t y, 
       if (cl > 0) {
         const FastLight& lt = fs.light[i];
         add_diffuse8(acc, lt, cl);
-        const uint32_t sp = spec(blinn ? blinn_u_q30(cos_at(dh[i], s)) : phong_u_q30(cl, nv, lt.lv_q30));
+        const uint32_t sp = blinn ? spec(blinn_u_q30(cos_at(dh[i], s))) : spec(phong_u_wide(cl, nv, lt.lv_q30));
         if (sp != 0) add_specular8(acc, lt, sp);
       }
     }

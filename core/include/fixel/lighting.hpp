@@ -103,11 +103,15 @@ constexpr uint16_t clamp_to_q15(int32_t c_q24) noexcept {
 }
 
 // 1 - R.V in Q2.30 from N.L, N.V and L.V (R = 2 (N.L) N - L, so R.V = 2 (N.L)(N.V) - L.V):
-// the specular table input of the Phong form. Saturated to the int32 range.
-constexpr int32_t phong_u_q30(int32_t nl_q30, int32_t nv_q30, int32_t lv_q30) noexcept {
+// the specular table input of the Phong form. Saturated to the int32 range; phong_u_wide is
+// the unsaturated value (|u| < 2^34), for the span loop's lookup (SpecCursor).
+constexpr int64_t phong_u_wide(int32_t nl_q30, int32_t nv_q30, int32_t lv_q30) noexcept {
   // |nl nv| <= 2^62, so the rounding bias cannot overflow; rv itself may exceed 32 bits.
   const int64_t rv = ((smul32_wide(nl_q30, nv_q30) + (int64_t{1} << 28)) >> 29) - lv_q30;
-  return saturate<int32_t>((int64_t{1} << 30) - rv);
+  return (int64_t{1} << 30) - rv;
+}
+constexpr int32_t phong_u_q30(int32_t nl_q30, int32_t nv_q30, int32_t lv_q30) noexcept {
+  return saturate<int32_t>(phong_u_wide(nl_q30, nv_q30, lv_q30));
 }
 
 }  // namespace fixel

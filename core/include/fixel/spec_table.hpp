@@ -151,17 +151,28 @@ constexpr int bit_length(uint32_t v) noexcept {
 
 // SpecTable::lookup with the table's fields by value: the span loop takes one per span (its
 // pixel stores may alias the table, so the fields would otherwise be reloaded per pixel).
+// up >= up_limit is tested as u >= u_stop = up_limit 2^sh - half (< 2^31: up_limit 2^sh <
+// u_cut + 2^sh), before the rounding: most pixels are beyond the cut-off.
 struct SpecCursor {
   const uint16_t* v;
-  uint32_t half;      // 2^sh / 2, the rounding of up
-  uint32_t up_limit;
+  uint32_t half;    // 2^sh / 2, the rounding of up
+  uint32_t u_stop;  // u >= u_stop: 0
   uint32_t m;
   uint32_t sh;
 
   __attribute__((always_inline)) constexpr uint32_t operator()(int32_t u_q30) const noexcept {
+    if (u_q30 >= static_cast<int32_t>(u_stop)) return 0;
     if (u_q30 <= 0) return v[0];
-    const uint32_t up = (static_cast<uint32_t>(u_q30) + half) >> sh;
-    if (up >= up_limit) return 0;
+    return inside(static_cast<uint32_t>(u_q30));
+  }
+  // The same for a wider u (an unsaturated 1 - R.V, phong_u_wide).
+  __attribute__((always_inline)) constexpr uint32_t operator()(int64_t u_q30) const noexcept {
+    if (u_q30 >= static_cast<int64_t>(u_stop)) return 0;
+    if (u_q30 <= 0) return v[0];
+    return inside(static_cast<uint32_t>(u_q30));
+  }
+  constexpr uint32_t inside(uint32_t u) const noexcept {  // 0 < u < u_stop
+    const uint32_t up = (u + half) >> sh;
     const uint32_t pos = up * m;
     const uint32_t i = pos >> 24, fr = (pos >> 8) & 0xFFFFu;
     const uint32_t a = v[i], b = v[i + 1];
@@ -184,7 +195,9 @@ struct SpecTable {
   // x^n as Q0.16 (65535 ~ 1.0) from u = 1 - x in Q2.30. u <= 0 (x >= 1) gives v[0];
   // u >= 1 (x <= 0) gives 0. Monotonic non-increasing in u.
   constexpr uint32_t lookup(int32_t u_q30) const noexcept { return cursor()(u_q30); }
-  constexpr SpecCursor cursor() const noexcept { return {v, (1u << sh) >> 1, up_limit, m, sh}; }
+  constexpr SpecCursor cursor() const noexcept {
+    return {v, (1u << sh) >> 1, (up_limit << sh) - ((1u << sh) >> 1), m, sh};
+  }
 };
 
 // Builds the table for exponent n = n_q16 / 65536, clamped to [1, 2000]. Integer arithmetic
