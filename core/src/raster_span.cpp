@@ -381,6 +381,10 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
     d2 = wrap_add(dudu, dudu);
   }
   const uint32_t b0 = base8_q16(fs.base[0]), b1 = base8_q16(fs.base[1]), b2 = base8_q16(fs.base[2]);
+  // Phong: no specular (u >= u_stop) wherever 2 (N.L)(N.V) - L.V <= 1 - u_stop, which holds
+  // for every N.V when N.L < cl_spec: with N.V < 1 + 5 2^-30 (cos_at's bound for unit
+  // vectors) 2 cl cx / 2^30 rounded is at most 2 cl + 11, and cl_spec keeps 34 ulp of margin.
+  const int64_t cl_spec = kBlinn ? 0 : ((int64_t{1} << 30) + lt.lv_q30 - spec.u_stop) / 2 - 17;
   for (int32_t x = x0;;) {
     uint32_t c[3] = {b0, b1, b2};  // U8.16
     if (dl > 0) {  // N.L <= 0 gives cos <= 0: no rsqrt needed for the base alone
@@ -388,9 +392,11 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
       const int32_t cl = cos_at(dl, s);
       if (cl > 0) {
         add_diffuse8(c, lt, cl);
-        const int32_t cx = cos_at(dx, s);
-        const uint32_t sp = kBlinn ? spec(blinn_u_q30(cx)) : spec(phong_u_wide(cl, cx, lt.lv_q30));
-        if (sp != 0) add_specular8(c, lt, sp);
+        if (cl >= cl_spec) {
+          const int32_t cx = cos_at(dx, s);
+          const uint32_t sp = kBlinn ? spec(blinn_u_q30(cx)) : spec(phong_u_wide(cl, cx, lt.lv_q30));
+          if (sp != 0) add_specular8(c, lt, sp);
+        }
       }
     }
     finish8(c);

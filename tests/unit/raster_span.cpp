@@ -7,6 +7,7 @@
 
 #include "fixel/raster_span.hpp"
 #include "fixel_catch.hpp"
+#include "raster_support.hpp"
 
 using namespace fixel;
 
@@ -158,4 +159,37 @@ TEST_CASE("edge walks give row_span's exact spans and edge values on every row")
     }
   }
   CHECK(rows_checked > 100000);
+}
+
+TEST_CASE("Phong with one light: the specialised loop gives the general loop's frame") {
+  // The one-light loop skips the rsqrt where N.L <= 0 and N.V where N.L cannot reach the
+  // specular cut-off; a second light of zero intensity sends the same frame through the
+  // general loop, which adds nothing for it. Lights toward the viewer (L.V near 1: most
+  // pixels skip), across it, from behind, and the S1 light; both models, two writers.
+  const rtest::LookAt la = rtest::look_at({0, 0, 3}, {0, 0, 0}, {0, 1, 0});
+  int compared = 0;
+  for (const bool blinn : {false, true}) {
+    for (const rtest::V3 dir : {rtest::V3{1, 1, 1}, rtest::V3{0, 0, 1}, rtest::V3{1, 0, 0.1}, rtest::V3{-1, 0.3, -0.5}}) {
+      for (const PixelFormat fmt : {PixelFormat::rgb565_be, PixelFormat::rgb888}) {
+        rtest::S1 one(Shading::phong, 120);
+        one.mat->m.model = blinn ? SpecularModel::blinn : SpecularModel::phong;
+        one.scene.lighting = rtest::lighting(rtest::rgb(0.1, 0.1, 0.1), {rtest::directional(la, dir)});
+        rtest::S1 two(Shading::phong, 120);
+        two.mat->m.model = one.mat->m.model;
+        two.scene.lighting = rtest::lighting(rtest::rgb(0.1, 0.1, 0.1),
+                                             {rtest::directional(la, dir), rtest::directional(la, {0, 1, 0}, 0.0)});
+        RenderTarget t;
+        t.width = 120;
+        t.height = 120;
+        t.format = fmt;
+        const rtest::Frame a = rtest::render(one.scene, t), b = rtest::render(two.scene, t);
+        REQUIRE(a.ok);
+        REQUIRE(b.ok);
+        REQUIRE(a.stats.pixels_covered > 2000u);
+        CHECK(a.pixels == b.pixels);
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared == 16);
 }
