@@ -35,6 +35,7 @@ bool make_fast_shading(const Material& m, const LightingEnv& env, FastShading& o
                       shift_right_round64(smul32_wide(ia[c].raw, ka[c].raw), 8);
     if (b < 0) return false;  // negative emission: the unsigned accumulator cannot hold it
     out.base[c] = static_cast<uint32_t>(b > INT32_MAX ? INT32_MAX : b);
+    out.base8[c] = base8_q16(out.base[c]);
   }
   bool ok = true;
   for (int i = 0; i < count; ++i) {

@@ -380,7 +380,7 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
     d1 = wrap_add(wrap_add(udu, udu), dudu);
     d2 = wrap_add(dudu, dudu);
   }
-  const uint32_t b0 = base8_q16(fs.base[0]), b1 = base8_q16(fs.base[1]), b2 = base8_q16(fs.base[2]);
+  const uint32_t b0 = fs.base8[0], b1 = fs.base8[1], b2 = fs.base8[2];
   // Phong: no specular (u >= u_stop) wherever 2 (N.L)(N.V) - L.V <= 1 - u_stop, which holds
   // for every N.V when N.L < cl_spec: with N.V < 1 + 5 2^-30 (cos_at's bound for unit
   // vectors) 2 cl cx / 2^30 rounded is at most 2 cl + 11, and cl_spec keeps 34 ulp of margin.
@@ -443,7 +443,7 @@ void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t y, 
   int64_t d1 = wrap_add(wrap_add(udu, udu), dudu);
   const int64_t d2 = wrap_add(dudu, dudu);
   const SpecCursor spec = fs.spec->cursor();
-  const uint32_t b0 = base8_q16(fs.base[0]), b1 = base8_q16(fs.base[1]), b2 = base8_q16(fs.base[2]);
+  const uint32_t b0 = fs.base8[0], b1 = fs.base8[1], b2 = fs.base8[2];
   for (int32_t x = x0; x < x1; ++x) {
     if (x != x0) {  // step to x (never past the run's last pixel: the bounds hold only inside)
       for (int i = 0; i < nl; ++i) {

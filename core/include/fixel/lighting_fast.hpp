@@ -41,6 +41,7 @@ struct FastLight {
 
 struct FastShading {
   uint32_t base[3];         // Ie + Ia Ka per channel, Q8.24 (>= 0)
+  uint32_t base8[3];        // the same for the span loops: base8_q16(base), U8.16 + 0.5
   FastLight light[kMaxLights];
   uint8_t count;
   SpecularModel model;
