@@ -246,13 +246,12 @@ struct NormalRun {
   int32_t u0[3], du[3];
 };
 
+// Written out per component (-O2 does not unroll 3-trip loops; this runs once per span).
 inline NormalRun normal_run(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t n) noexcept {
-  NormalRun r{};
-  for (int c = 0; c < 3; ++c) {
-    r.u0[c] = static_cast<int32_t>(plane_at(a.v.normal[c], a, x0, y));  // modulo 2^32
-    r.du[c] = n <= 1 ? 0 : a.v.normal[c].dx;
-  }
-  return r;
+  const Plane* p = a.v.normal;
+  auto at = [&](int c) { return static_cast<int32_t>(plane_at(p[c], a, x0, y)); };  // mod 2^32
+  if (n <= 1) return {{at(0), at(1), at(2)}, {0, 0, 0}};
+  return {{at(0), at(1), at(2)}, {p[0].dx, p[1].dx, p[2].dx}};
 }
 
 // 2^29 / sqrt(u / 2^32) for u in [2^30, 2^32): Q1.29 in [2^29, 2^30], so that it multiplies
