@@ -277,14 +277,19 @@ constexpr RsqrtKnots make_rsqrt_knots() noexcept {
 }
 constexpr RsqrtKnots kRsqrtKnots = make_rsqrt_knots();
 
+// umul32_wide with Cortex-M0's body inlined also at -Os (a call per product otherwise).
+__attribute__((always_inline)) inline uint64_t umul_wide_inl(uint32_t a, uint32_t b) noexcept {
+  return kNoLongMultiply ? umul32_wide_portable(a, b) : umul32_wide(a, b);
+}
+
 inline uint32_t rsqrt_mant1(uint32_t u) noexcept {
   const uint32_t j = (u >> 24) - 64, f = (u >> 8) & 0xFFFFu;
   const uint32_t a = kRsqrtKnots.v[j], b = kRsqrtKnots.v[j + 1];
   const uint32_t y = (a << 15) - (((a - b) * f) >> 1);  // a - b <= 2^9: the product < 2^25
-  const uint32_t t = static_cast<uint32_t>((umul32_wide(u, y) + (uint64_t{1} << 31)) >> 32);
-  const uint32_t w = static_cast<uint32_t>((umul32_wide(t, y) + (uint64_t{1} << 29)) >> 30);
+  const uint32_t t = static_cast<uint32_t>((umul_wide_inl(u, y) + (uint64_t{1} << 31)) >> 32);
+  const uint32_t w = static_cast<uint32_t>((umul_wide_inl(t, y) + (uint64_t{1} << 29)) >> 30);
   const uint32_t z = (3u << 30) - w;  // 3 - u y^2, Q2.30
-  return static_cast<uint32_t>((umul32_wide(y, z) + (uint64_t{1} << 31)) >> 32);  // y z / 2
+  return static_cast<uint32_t>((umul_wide_inl(y, z) + (uint64_t{1} << 31)) >> 32);  // y z / 2
 }
 
 // The low 32 bits of v >> s for s in [2, 30]. 32-bit targets use the halves: there a 64-bit
