@@ -388,7 +388,9 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
   // Phong: no specular (u >= u_stop) wherever 2 (N.L)(N.V) - L.V <= 1 - u_stop, which holds
   // for every N.V when N.L < cl_spec: with N.V < 1 + 5 2^-30 (cos_at's bound for unit
   // vectors) 2 cl cx / 2^30 rounded is at most 2 cl + 11, and cl_spec keeps 34 ulp of margin.
-  const int64_t cl_spec = kBlinn ? 0 : ((int64_t{1} << 30) + lt.lv_q30 - spec.u_stop) / 2 - 17;
+  // In [-2^30, 2^30]: an int32 for the per-pixel compare.
+  const int32_t cl_spec =
+      kBlinn ? 0 : static_cast<int32_t>(((int64_t{1} << 30) + lt.lv_q30 - spec.u_stop) / 2 - 17);
   for (int32_t x = x0;;) {
     uint32_t c[3] = {b0, b1, b2};  // U8.16
     if (dl > 0) {  // N.L <= 0 gives cos <= 0: no rsqrt needed for the base alone
