@@ -393,14 +393,16 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
       kBlinn ? 0 : static_cast<int32_t>(((int64_t{1} << 30) + lt.lv_q30 - spec.u_stop) / 2 - 17);
   for (int32_t x = x0;;) {
     uint32_t c[3] = {b0, b1, b2};  // U8.16
-    if (dl > 0) {  // N.L <= 0 gives cos <= 0: no rsqrt needed for the base alone
+    // N.L <= 0 gives cos <= 0: no rsqrt is needed for the base alone.
+    if (dl > 0) {
       const CosScale s = cos_scale(uu);
       const int32_t cl = cos_at(dl, s);
       if (cl > 0) {
         add_diffuse8(c, lt, cl);
         if (cl >= cl_spec) {
           const int32_t cx = cos_at(dx, s);
-          const uint32_t sp = kBlinn ? spec(blinn_u_q30(cx)) : spec(phong_u_wide(cl, cx, lt.lv_q30));
+          const uint32_t sp =
+              kBlinn ? spec(blinn_u_q30(cx)) : spec(phong_u_wide(cl, cx, lt.lv_q30));
           if (sp != 0) add_specular8(c, lt, sp);
         }
       }
@@ -468,7 +470,8 @@ void shade_phong_fast(const SpanContext& c, const ActiveTriangle& a, int32_t y, 
       if (cl > 0) {
         const FastLight& lt = fs.light[i];
         add_diffuse8(acc, lt, cl);
-        const uint32_t sp = blinn ? spec(blinn_u_q30(cos_at(dh[i], s))) : spec(phong_u_wide(cl, nv, lt.lv_q30));
+        const uint32_t sp =
+            blinn ? spec(blinn_u_q30(cos_at(dh[i], s))) : spec(phong_u_wide(cl, nv, lt.lv_q30));
         if (sp != 0) add_specular8(acc, lt, sp);
       }
     }
@@ -509,7 +512,9 @@ void shade_phong_general(const SpanContext& c, const ActiveTriangle& a, int32_t 
 
 }  // namespace
 
-uint32_t span_rsqrt_mant(uint32_t u) noexcept { return rsqrt_mant1(u); }
+uint32_t span_rsqrt_mant(uint32_t u) noexcept {
+  return rsqrt_mant1(u);
+}
 int32_t span_cos_q30(int64_t dot_q60, int64_t len2_q60) noexcept {
   return cos_at(dot_q60, cos_scale(len2_q60));
 }

@@ -19,7 +19,8 @@ TEST_CASE("span_rsqrt_mant: 2^29 / sqrt(u / 2^32) within 2.5e-9") {
     us.push_back((j << 24) - 1);
     us.push_back((j << 24) + (1u << 23));
   }
-  for (int i = 0; i < 400000; ++i) us.push_back((1u << 30) + static_cast<uint32_t>(rng() % (3ull << 30)));
+  for (int i = 0; i < 400000; ++i)
+    us.push_back((1u << 30) + static_cast<uint32_t>(rng() % (3ull << 30)));
   double worst = 0;
   for (const uint32_t u : us) {
     if (u < (1u << 30)) continue;
@@ -46,7 +47,8 @@ TEST_CASE("span_cos_q30: dot / |u| from the forward-differenced Q60 values") {
         l2 += c * c;
       }
     } while (l2 < 0.01 || l2 > 1);
-    for (int k = 0; k < 3; ++k) out[k] = static_cast<int32_t>(std::lround(v[k] / std::sqrt(l2) * 1073741824.0));
+    for (int k = 0; k < 3; ++k)
+      out[k] = static_cast<int32_t>(std::lround(v[k] / std::sqrt(l2) * 1073741824.0));
   };
   int64_t worst = 0;
   for (int i = 0; i < 200000; ++i) {
@@ -54,15 +56,18 @@ TEST_CASE("span_cos_q30: dot / |u| from the forward-differenced Q60 values") {
     unit_q30(l);
     // Normals of every scale the planes give, components < 2^29.
     const int bits = 8 + static_cast<int>(rng() % 22);  // |u| up to 2^29
-    for (int32_t& c : u) c = static_cast<int32_t>(static_cast<int64_t>(rng() % (2ull << bits)) - (1ll << bits));
+    for (int32_t& c : u)
+      c = static_cast<int32_t>(static_cast<int64_t>(rng() % (2ull << bits)) - (1ll << bits));
     int64_t dot = 0, len2 = 0;
     for (int k = 0; k < 3; ++k) {
       dot += int64_t{u[k]} * l[k];
       len2 += int64_t{u[k]} * u[k];
     }
     if (len2 < 4) continue;
-    const long double exact = static_cast<long double>(dot) / std::sqrt(static_cast<long double>(len2));
-    const int64_t err = std::llabs(span_cos_q30(dot, len2) - static_cast<int64_t>(std::llround(exact)));
+    const long double exact =
+        static_cast<long double>(dot) / std::sqrt(static_cast<long double>(len2));
+    const int64_t err =
+        std::llabs(span_cos_q30(dot, len2) - static_cast<int64_t>(std::llround(exact)));
     worst = std::max(worst, err);
     REQUIRE(err <= 6);  // ulp of Q2.30: 2 from the dot's 30 bits, 2 from the rsqrt, rounding
   }
@@ -169,15 +174,18 @@ TEST_CASE("Phong with one light: the specialised loop gives the general loop's f
   const rtest::LookAt la = rtest::look_at({0, 0, 3}, {0, 0, 0}, {0, 1, 0});
   int compared = 0;
   for (const bool blinn : {false, true}) {
-    for (const rtest::V3 dir : {rtest::V3{1, 1, 1}, rtest::V3{0, 0, 1}, rtest::V3{1, 0, 0.1}, rtest::V3{-1, 0.3, -0.5}}) {
+    for (const rtest::V3 dir :
+         {rtest::V3{1, 1, 1}, rtest::V3{0, 0, 1}, rtest::V3{1, 0, 0.1}, rtest::V3{-1, 0.3, -0.5}}) {
       for (const PixelFormat fmt : {PixelFormat::rgb565_be, PixelFormat::rgb888}) {
         rtest::S1 one(Shading::phong, 120);
         one.mat->m.model = blinn ? SpecularModel::blinn : SpecularModel::phong;
-        one.scene.lighting = rtest::lighting(rtest::rgb(0.1, 0.1, 0.1), {rtest::directional(la, dir)});
+        one.scene.lighting =
+            rtest::lighting(rtest::rgb(0.1, 0.1, 0.1), {rtest::directional(la, dir)});
         rtest::S1 two(Shading::phong, 120);
         two.mat->m.model = one.mat->m.model;
-        two.scene.lighting = rtest::lighting(rtest::rgb(0.1, 0.1, 0.1),
-                                             {rtest::directional(la, dir), rtest::directional(la, {0, 1, 0}, 0.0)});
+        two.scene.lighting =
+            rtest::lighting(rtest::rgb(0.1, 0.1, 0.1),
+                            {rtest::directional(la, dir), rtest::directional(la, {0, 1, 0}, 0.0)});
         RenderTarget t;
         t.width = 120;
         t.height = 120;

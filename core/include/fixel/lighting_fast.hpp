@@ -103,10 +103,13 @@ inline Rgb15 fast_finish(const FastAccum& a) noexcept {
 // Errors: each rounded scalar is within 2^-10 of a unit, times Ip*K < 8: <= 0.008/255 per
 // term; the truncating shifts < 2^-16 each. With at most kMaxLights = 8 lights and the base
 // below 2^25 the sum stays below 2^32: no saturation.
-__attribute__((always_inline)) inline uint32_t cos8_q9(int32_t cos_nl_q30) noexcept {  // cos_nl_q30 > 0
+// cos_nl_q30 > 0.
+__attribute__((always_inline)) inline uint32_t cos8_q9(int32_t cos_nl_q30) noexcept {
   return ((static_cast<uint32_t>(cos_nl_q30) >> 7) * 255u + (1u << 13)) >> 14;
 }
-__attribute__((always_inline)) inline uint32_t spec8_q9(uint32_t spec_q16) noexcept { return (spec_q16 * 255u + 64u) >> 7; }
+__attribute__((always_inline)) inline uint32_t spec8_q9(uint32_t spec_q16) noexcept {
+  return (spec_q16 * 255u + 64u) >> 7;
+}
 // Ie + Ia Ka (Q8.24) as U8.16 with the final rounding's + 0.5 folded in: b 255 / 256 =
 // b - b / 256, rounded (a truncated b / 256 would bias every pixel by -0.002 / 255). Clamped
 // to 2^25 first (every value >= 2^24 is 255 anyway): <= 2^25 - 2^17 + 2^15.
@@ -118,13 +121,15 @@ constexpr uint32_t base8_q16(uint32_t base_q24) noexcept {
 // One light onto U8.16 channels, in two parts: the diffuse term for cos_nl_q30 = N.L (> 0),
 // and the specular one for spec_q16 = the table result (Q0.16), which the span loops skip
 // where it is 0 (most pixels: beyond the table's cut-off).
-__attribute__((always_inline)) inline void add_diffuse8(uint32_t c[3], const FastLight& l, int32_t cos_nl_q30) noexcept {
+__attribute__((always_inline)) inline void add_diffuse8(uint32_t c[3], const FastLight& l,
+                                                        int32_t cos_nl_q30) noexcept {
   const uint32_t c8 = cos8_q9(cos_nl_q30);
   c[0] += (l.kd[0] * c8) >> 5;
   c[1] += (l.kd[1] * c8) >> 5;
   c[2] += (l.kd[2] * c8) >> 5;
 }
-__attribute__((always_inline)) inline void add_specular8(uint32_t c[3], const FastLight& l, uint32_t spec_q16) noexcept {
+__attribute__((always_inline)) inline void add_specular8(uint32_t c[3], const FastLight& l,
+                                                         uint32_t spec_q16) noexcept {
   const uint32_t s8 = spec8_q9(spec_q16);
   c[0] += (l.ks[0] * s8) >> 5;
   c[1] += (l.ks[1] * s8) >> 5;
