@@ -303,6 +303,29 @@ __attribute__((always_inline)) inline uint32_t low32_shr(int64_t v, int s) noexc
 #endif
 }
 
+// clz(v) & ~1 for v != 0: the even shift that puts v in [2^30, 2^32). Cortex-M0 has no CLZ
+// (__builtin_clz is a library call there): four halving steps instead, the same value.
+__attribute__((always_inline)) inline int even_clz(uint32_t v) noexcept {
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+  int k = 0;
+  if (v < (1u << 16)) {
+    v <<= 16;
+    k += 16;
+  }
+  if (v < (1u << 24)) {
+    v <<= 8;
+    k += 8;
+  }
+  if (v < (1u << 28)) {
+    v <<= 4;
+    k += 4;
+  }
+  return v < (1u << 30) ? k + 2 : k;
+#else
+  return __builtin_clz(v) & ~1;
+#endif
+}
+
 // The cosines' common factor at one pixel, from |u|^2 (Q60, u in Q30 units): with the even
 // shift k that puts |u|^2 << k in [2^62, 2^64), u' = u 2^(k/2) has |u'| in [2^31, 2^32), so
 // a dot d = u.l (Q60, |l| = 1 in Q2.30) gives d' = d 2^(k/2) >> 32 = d >> shift with
@@ -325,10 +348,10 @@ __attribute__((always_inline)) inline CosScale cos_scale(int64_t len2_q60) noexc
   int k = 0;
   uint32_t top = 0;
   if (hi != 0) {  // hi < 2^28: k in [4, 30]
-    k = __builtin_clz(hi) & ~1;
+    k = even_clz(hi);
     top = (hi << k) | (lo >> (32 - k));
   } else {  // lo >= 4: k in [32, 60]
-    const int k2 = __builtin_clz(lo) & ~1;
+    const int k2 = even_clz(lo);
     k = 32 + k2;
     top = lo << k2;
   }
