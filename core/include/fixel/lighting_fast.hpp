@@ -121,19 +121,20 @@ constexpr uint32_t base8_q16(uint32_t base_q24) noexcept {
 // One light onto U8.16 channels, in two parts: the diffuse term for cos_nl_q30 = N.L (> 0),
 // and the specular one for spec_q16 = the table result (Q0.16), which the span loops skip
 // where it is 0 (most pixels: beyond the table's cut-off).
+// Coefficients k (UQ4.12) times a U8.9 scalar, onto the channels.
+__attribute__((always_inline)) inline void add_terms8(uint32_t c[3], const uint16_t k[3],
+                                                      uint32_t scalar_u8q9) noexcept {
+  c[0] += (k[0] * scalar_u8q9) >> 5;
+  c[1] += (k[1] * scalar_u8q9) >> 5;
+  c[2] += (k[2] * scalar_u8q9) >> 5;
+}
 __attribute__((always_inline)) inline void add_diffuse8(uint32_t c[3], const FastLight& l,
                                                         int32_t cos_nl_q30) noexcept {
-  const uint32_t c8 = cos8_q9(cos_nl_q30);
-  c[0] += (l.kd[0] * c8) >> 5;
-  c[1] += (l.kd[1] * c8) >> 5;
-  c[2] += (l.kd[2] * c8) >> 5;
+  add_terms8(c, l.kd, cos8_q9(cos_nl_q30));
 }
 __attribute__((always_inline)) inline void add_specular8(uint32_t c[3], const FastLight& l,
                                                          uint32_t spec_q16) noexcept {
-  const uint32_t s8 = spec8_q9(spec_q16);
-  c[0] += (l.ks[0] * s8) >> 5;
-  c[1] += (l.ks[1] * s8) >> 5;
-  c[2] += (l.ks[2] * s8) >> 5;
+  add_terms8(c, l.ks, spec8_q9(spec_q16));
 }
 // The 8 bits of accumulated U8.16 channels (+ 0.5 already in the base), in place: clamped to
 // 255, with one test for the three (a channel reaches 2^24 only in bright highlights).
