@@ -86,6 +86,12 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdges&
       out[i] = {scale_wrap(v, sh), scale_wrap(dx, sh), scale_wrap(dy, sh)};
     }
   }
+  if (count == 3) {  // Phong: du.du of the x steps, exact modulo 2^64 (the span loop's d2 / 2)
+    uint64_t dd = 0;
+    for (int i = 0; i < 3; ++i) dd += static_cast<uint64_t>(smul32_wide(out[i].dx, out[i].dx));
+    a.v.phong.dudu_lo = static_cast<uint32_t>(dd);
+    a.v.phong.dudu_hi = static_cast<uint32_t>(dd >> 32);
+  }
   // D is affine, so over the triangle it lies between its vertex values area2 w_k / 2^sh.
   // A common shift that brings the largest into [2^15, 2^16) keeps the smallest >= 2^14 +
   // 2^8 when the vertex depths differ by less than a factor of about 2 (nearly always).

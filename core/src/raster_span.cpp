@@ -255,14 +255,16 @@ void shade_gouraud(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t x1,
 // has a second pixel (0 otherwise).
 struct NormalRun {
   int32_t u0[3], du[3];
+  int64_t dudu;  // du.du (modulo 2^64), from the entry
 };
 
 // Written out per component (-O2 does not unroll 3-trip loops; this runs once per span).
 inline NormalRun normal_run(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t n) noexcept {
-  const Plane* p = a.v.normal;
+  const Plane* p = a.v.phong.normal;
   auto at = [&](int c) { return static_cast<int32_t>(plane_at(p[c], a, x0, y)); };  // mod 2^32
-  if (n <= 1) return {{at(0), at(1), at(2)}, {0, 0, 0}};
-  return {{at(0), at(1), at(2)}, {p[0].dx, p[1].dx, p[2].dx}};
+  if (n <= 1) return {{at(0), at(1), at(2)}, {0, 0, 0}, 0};
+  const uint64_t dd = (uint64_t{a.v.phong.dudu_hi} << 32) | a.v.phong.dudu_lo;
+  return {{at(0), at(1), at(2)}, {p[0].dx, p[1].dx, p[2].dx}, static_cast<int64_t>(dd)};
 }
 
 // 2^29 / sqrt(u / 2^32) for u in [2^30, 2^32): Q1.29 in [2^29, 2^30], so that it multiplies
@@ -414,9 +416,8 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
     ddl = dot_q30(run.du, lt.l);
     ddx = dot_q30(run.du, kBlinn ? lt.h : fs.v);
     const int64_t udu = wrap_dot(run.u0, run.du);
-    const int64_t dudu = wrap_dot(run.du, run.du);
-    d1 = wrap_add(wrap_add(udu, udu), dudu);
-    d2 = wrap_add(dudu, dudu);
+    d1 = wrap_add(wrap_add(udu, udu), run.dudu);
+    d2 = wrap_add(run.dudu, run.dudu);
   }
   const uint32_t b0 = fs.base8[0], b1 = fs.base8[1], b2 = fs.base8[2];
   // Phong: no specular (u >= u_stop) wherever 2 (N.L)(N.V) - L.V <= 1 - u_stop, which holds
@@ -483,9 +484,8 @@ __attribute__((noinline)) void shade_phong_fast(const SpanContext& c, const Acti
   int64_t dv = dot_q30(run.u0, fs.v), ddv = dot_q30(run.du, fs.v);
   int64_t uu = wrap_dot(run.u0, run.u0);
   const int64_t udu = wrap_dot(run.u0, run.du);
-  const int64_t dudu = wrap_dot(run.du, run.du);
-  int64_t d1 = wrap_add(wrap_add(udu, udu), dudu);
-  const int64_t d2 = wrap_add(dudu, dudu);
+  int64_t d1 = wrap_add(wrap_add(udu, udu), run.dudu);
+  const int64_t d2 = wrap_add(run.dudu, run.dudu);
   const SpecCursor spec = fs.spec->cursor();
   const uint32_t b0 = fs.base8[0], b1 = fs.base8[1], b2 = fs.base8[2];
   for (int32_t x = x0; x < x1; ++x) {

@@ -632,7 +632,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     if (so.shading == Shading::gouraud) {
       set_planes(a, p.s, edges, attr, 4, f.tgt.affine, a.v.gouraud);
     } else if (so.shading == Shading::phong) {
-      set_planes(a, p.s, edges, attr, 3, f.tgt.affine, a.v.normal);
+      set_planes(a, p.s, edges, attr, 3, f.tgt.affine, a.v.phong.normal);
     } else {
       a.v.flat = flat_colour;
       a.ox = a.oy = 0;

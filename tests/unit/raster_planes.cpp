@@ -125,14 +125,14 @@ TEST_CASE("Phong planes: the normal's direction is the perspective-correct inter
       v[2] = static_cast<int32_t>(32767 * std::cos(th));
     }
     ActiveTriangle a{};
-    set_planes(a, t, attr, 3, false, a.v.normal);
+    set_planes(a, t, attr, 3, false, a.v.phong.normal);
     for_each_covered(t, [&](int32_t x, int32_t y, const double lambda[3]) {
       double want[3] = {0, 0, 0}, got[3];
       for (int k = 0; k < 3; ++k)
         for (int c = 0; c < 3; ++c) want[c] += lambda[k] * static_cast<double>(t.v[k].z_q28) * attr[k][c];
       double lw = 0, lg = 0, dot = 0;
       for (int c = 0; c < 3; ++c) {
-        got[c] = plane_value(a.v.normal[c], a, x, y);
+        got[c] = plane_value(a.v.phong.normal[c], a, x, y);
         REQUIRE(std::abs(got[c]) < std::ldexp(1.0, 29));
         lw += want[c] * want[c];
         lg += got[c] * got[c];

@@ -66,7 +66,8 @@ struct Plane {
 //  - Gouraud: the channels' numerators sum(lambda zeta c_k) (c_k in UQ1.15) and their
 //    common denominator sum(lambda zeta) (1.0 = 2^15 per vertex); colour = N / D;
 //  - Phong: the normal's components sum(lambda zeta n_k) (n_k in Q1.15), whose direction
-//    is the perspective-correct interpolated normal's (the scale goes with the renormalising).
+//    is the perspective-correct interpolated normal's (the scale goes with the renormalising),
+//    and |du|^2 of their x steps du, the span loop's constant second difference of |u|^2.
 struct ActiveTriangle {
   EdgeWalk walk[3];
   uint32_t z[3];        // near / w per vertex, Q0.28
@@ -82,7 +83,10 @@ struct ActiveTriangle {
   union {
     PixelRgb8 flat;       // flat colour
     Plane gouraud[4];     // Gouraud: red, green, blue numerators, denominator
-    Plane normal[3];      // Phong: the normal's x, y, z
+    struct {
+      Plane normal[3];    // Phong: the normal's x, y, z
+      uint32_t dudu_lo, dudu_hi;  // du.du modulo 2^64 (set_planes), as two words: 4-byte aligned
+    } phong;
   } v;
 };
 
@@ -92,7 +96,8 @@ constexpr uint8_t kNoDShift = 0xFF;
 
 // Sets a.ox, a.oy and planes out[0 .. count) from per-vertex attributes attr[k][i] (screen
 // vertex k of s, Q.15: |attr| <= 2^15) weighted by the vertex depths (or not, `affine`).
-// With count == 4 (Gouraud: out[3] is the denominator, attr[k][3] = 2^15) also a.d_shift.
+// With count == 4 (Gouraud: out[3] is the denominator, attr[k][3] = 2^15) also a.d_shift;
+// with count == 3 (Phong: out is a.v.phong.normal) also a.v.phong's du.du.
 void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const int32_t attr[3][4], int count,
                 bool affine, Plane* out) noexcept;
 // The same with the triangle's edges already made (make_edges(s)).
