@@ -131,6 +131,15 @@ struct WriterAny {
 // pixel is N_c / D: D and N_c scaled to 16 bits, one reciprocal, three products. Precision:
 // N_c keeps 16 bits of D's scale, the reciprocal 16: within 0.01/255 of N_c / D. Colours
 // come out as 8-bit values with 16 fraction bits in [0, 255 << 16].
+// Inlining GouraudEval::at (called twice a span) pays at -O2 (S1 Gouraud: x86-64 -5.6
+// instructions a pixel, Cortex-M3 -2.7 %) but not at -Os (Cortex-M0: no faster, 1.5 KB larger),
+// where it is left to the compiler.
+#if defined(__OPTIMIZE_SIZE__)
+#define FIXEL_GOURAUD_AT_INLINE
+#else
+#define FIXEL_GOURAUD_AT_INLINE __attribute__((always_inline))
+#endif
+
 struct GouraudEval {
   uint32_t nr, ng, nb, nd;  // N_r, N_g, N_b, D at x0 (modulo 2^32)
   uint32_t dr, dg, db, dd;  // their steps per pixel
@@ -161,7 +170,7 @@ struct GouraudEval {
   }
 
   // The colour dx pixels right of x0.
-  void at(int32_t dx, int32_t out[3]) const noexcept {
+  FIXEL_GOURAUD_AT_INLINE void at(int32_t dx, int32_t out[3]) const noexcept {
     const uint32_t u = static_cast<uint32_t>(dx);
     const int32_t den = static_cast<int32_t>(nd + dd * u);
     if (den <= 0) {  // cannot happen at a covered pixel (D > 0 there); keeps the maths defined
@@ -221,7 +230,7 @@ void shade_gouraud(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t x1,
     auto r = [](int32_t v) { return static_cast<uint32_t>(v + 32768) >> 16; };
     out.put(x, r(c[0]), r(c[1]), r(c[2]));
   };
-  if (x1 - x0 <= 2) {  // S1's spans are 2.6 pixels on average: each pixel exact, no steps
+  if (x1 - x0 <= 2) {  // a third of S1's spans (5.2 pixels on average): each pixel exact, no steps
     put8(x0, cs);
     if (x1 - x0 == 2) {
       g.at(1, ce);
