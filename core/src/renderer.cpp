@@ -32,8 +32,15 @@ struct ObjectFrame {
   bool fast_ok;
 };
 
+// A slot's span on the current row, clipped to the screen: [lo, hi), empty when lo >= hi
+// (active_span's result, set whenever the entry's walks move: the row sort and the sweep then
+// read these 4 bytes instead of the 136-byte entry).
+struct SpanBounds {
+  uint16_t lo, hi;  // in [0, width]
+};
+
 struct Layout {
-  size_t objects, cache, shade, rows, pending, depth, winner, band, active, xorder, total;
+  size_t objects, cache, shade, rows, pending, depth, winner, band, active, xorder, bounds, total;
 };
 
 size_t align8(size_t v) noexcept { return (v + 7u) & ~size_t{7}; }
@@ -71,6 +78,7 @@ Layout layout_for(const RendererLimits& l) noexcept {
   o.band = take(size_t{l.max_band_lines} * l.max_width * l.max_bytes_per_pixel);
   o.active = take(sizeof(ActiveTriangle) * l.max_active);
   o.xorder = take(sizeof(uint8_t) * l.max_active);
+  o.bounds = take(sizeof(SpanBounds) * l.max_active);
   o.total = at;
   return o;
 }
@@ -98,12 +106,24 @@ struct Frame {
   size_t stride;
   ActiveTriangle* act;   // slots; a free slot has shading == kFreeSlot
   uint8_t* xorder;       // the n_act used slots, sorted by span start before each row
+  SpanBounds* bounds;    // per slot: its span on the current row
   int n_act;
   int max_act;
   int free_hint;         // where the search for a free slot starts
 };
 
 constexpr uint8_t kFreeSlot = 0xFF;
+
+// Sets the slot's SpanBounds from its walks (active_span over the screen's width: the clamped
+// bounds are empty exactly when active_span's are).
+__attribute__((always_inline)) inline void set_bounds(Frame& f, uint8_t slot) noexcept {
+  int32_t lo = 0, hi = 0;
+  row_bounds(f.act[slot], &lo, &hi);
+  const int32_t w = f.vp.width;
+  lo = lo < 0 ? 0 : (lo > w ? w : lo);
+  hi = hi < 0 ? 0 : (hi > w ? w : hi);
+  f.bounds[slot] = {static_cast<uint16_t>(lo), static_cast<uint16_t>(hi)};
+}
 
 bool indices_ok(const Mesh& m, const MeshTriangle& t) noexcept {
   return t.v[0] < m.vertex_count && t.v[1] < m.vertex_count && t.v[2] < m.vertex_count;
@@ -595,6 +615,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     a.shading = static_cast<uint8_t>(so.shading);
     const TriangleEdges edges = make_edges(p.s);  // for the walks and the planes
     setup_active(a, p.s, edges, y);
+    set_bounds(f, f.xorder[f.n_act - 1]);  // take_slot appended it
     a.order = g * 8u + static_cast<uint32_t>(pi);
     const bool identity = !clipped;
     int32_t attr[3][4];  // per screen vertex of the piece, Q.15 (set_planes)
@@ -643,24 +664,14 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
 
 // ---- per row -------------------------------------------------------------------------------
 
-// Span start of a slot on the current row (unclipped): the sort key of the x order.
-inline int32_t span_key(const ActiveTriangle& a) noexcept {
-  int32_t l = a.walk[0].x;
-  if (n_left(a) == 2 && a.walk[1].x > l) l = a.walk[1].x;
-  return l;
-}
-
-// Insertion sort of the x order by span start: the order changes little from row to row.
-// The depth line is free until visibility is resolved, so when it is long enough it holds
-// the keys (span start clamped to [-1, width], times 256, plus the slot).
+// Insertion sort of the x order by span start (SpanBounds::lo): the order changes little
+// from row to row. The depth line is free until visibility is resolved, so when it is long
+// enough it holds the keys (span start times 256, plus the slot).
 void sort_row(Frame& f) noexcept {
   if (f.n_act <= f.vp.width) {
     int32_t* key = f.depth;
-    const int32_t w = f.vp.width;
     for (int i = 0; i < f.n_act; ++i) {
-      int32_t k = span_key(f.act[f.xorder[i]]);
-      k = k < -1 ? -1 : (k > w ? w : k);
-      const int32_t v = (k + 1) * 256 + f.xorder[i];
+      const int32_t v = int32_t{f.bounds[f.xorder[i]].lo} * 256 + f.xorder[i];
       int j = i;
       while (j > 0 && key[j - 1] > v) {
         key[j] = key[j - 1];
@@ -673,9 +684,9 @@ void sort_row(Frame& f) noexcept {
   }
   for (int i = 1; i < f.n_act; ++i) {
     const uint8_t s = f.xorder[i];
-    const int32_t k = span_key(f.act[s]);
+    const int32_t k = f.bounds[s].lo;
     int j = i;
-    while (j > 0 && span_key(f.act[f.xorder[j - 1]]) > k) {
+    while (j > 0 && f.bounds[f.xorder[j - 1]].lo > k) {
       f.xorder[j] = f.xorder[j - 1];
       --j;
     }
@@ -718,7 +729,6 @@ struct RowShader {
   // The nearest wins; on equal depth the triangle submitted first. Every pixel some span
   // covers is covered, as where spans do not overlap.
   void cluster(int b, int e, int32_t cx0, int32_t cx1) noexcept {
-    const int32_t w = f.vp.width;
     int32_t* d = f.depth;
     uint8_t* win = f.winner;
     // d[x] is read only once win[x] names a winner, which also wrote it.
@@ -726,8 +736,8 @@ struct RowShader {
     for (int i = b; i < e; ++i) {
       const uint8_t slot = f.xorder[i];
       const ActiveTriangle& a = f.act[slot];
-      int32_t x0 = 0, x1 = 0;
-      if (!active_span(a, 0, w, &x0, &x1)) continue;
+      const int32_t x0 = f.bounds[slot].lo, x1 = f.bounds[slot].hi;
+      if (x0 >= x1) continue;
       int32_t z = depth_at(a, x0);
       const int32_t dz = depth_step(a);
       for (int32_t x = x0; x < x1; ++x) {
@@ -775,8 +785,9 @@ __attribute__((noinline)) void render_row(Frame& f, int32_t y, uint8_t* line) no
     cb = -1;
   };
   for (int i = 0; i < f.n_act; ++i) {
-    int32_t x0 = 0, x1 = 0;
-    if (!active_span(f.act[f.xorder[i]], 0, w, &x0, &x1)) continue;
+    const SpanBounds b = f.bounds[f.xorder[i]];
+    if (b.lo >= b.hi) continue;
+    const int32_t x0 = b.lo, x1 = b.hi;
     if (cb >= 0 && x0 < cx1) {  // overlaps the open cluster
       if (x1 > cx1) cx1 = x1;
       ce = i + 1;
@@ -804,6 +815,7 @@ void advance_row(Frame& f, int32_t next_y) noexcept {
       continue;
     }
     advance_active(a);
+    set_bounds(f, slot);
     f.xorder[m++] = slot;
   }
   f.n_act = m;
@@ -890,6 +902,7 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   f.band = base + lay.band;
   f.act = reinterpret_cast<ActiveTriangle*>(base + lay.active);
   f.xorder = base + lay.xorder;
+  f.bounds = reinterpret_cast<SpanBounds*>(base + lay.bounds);
   f.max_act = limits_.max_active;
   f.n_act = 0;
   f.free_hint = 0;

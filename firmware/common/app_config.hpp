@@ -7,7 +7,7 @@ namespace fw::app {
 // Largest number of triangles overlapping one row (renderer active list).
 constexpr uint16_t kOledMaxActive = 64;    // lm3s6965evb, oled-sphere
 constexpr uint16_t kLcdMaxActive = 128;    // versatilepb, lcd-scene
-constexpr uint16_t kLinesMaxActive = 44;   // micro:bit, S1: active_peak is 42 (137 bytes a slot)
+constexpr uint16_t kLinesMaxActive = 44;   // micro:bit, S1: active_peak is 42 (141 bytes a slot)
 constexpr uint16_t kBenchMaxActive = 128;  // mps2, S1
 // Triangles collected per pass over S1's triangle list on the micro:bit (2 bytes each; the
 // compact cache culls at activation, so about 2200 qualify: three passes).

@@ -17,7 +17,7 @@ namespace {
 namespace S = fw::scenes::s1_sphere;
 
 // Triangles overlapping one row (the stats print active_peak); each slot
-// costs 137 bytes of the 16 KiB (ActiveTriangle + its x-order byte).
+// costs 141 bytes of the 16 KiB (ActiveTriangle, its x-order byte and its span bounds).
 constexpr uint16_t kMaxActive = fw::app::kLinesMaxActive;
 // As much as the 16 KiB allow beside .data, the rest of .bss and the 1 KiB
 // minimum stack the linker script enforces. The app prints what
@@ -29,7 +29,7 @@ constexpr uint16_t kMaxActive = fw::app::kLinesMaxActive;
 // bit-exact while the micro:bit build is short of RAM.
 constexpr size_t kArenaBytes = 64 * 1024;
 #else
-constexpr size_t kArenaBytes = 13200;
+constexpr size_t kArenaBytes = 13376;
 #endif
 alignas(8) uint8_t g_arena[kArenaBytes];
 

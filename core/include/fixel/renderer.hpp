@@ -29,12 +29,13 @@
 //   + 2 * max_pending + 2 * max_height                  pending list and its row ends
 //   + 5 * max_width                                     depth line (int32) + winner line (uint8)
 //   + max_band_lines * max_width * max_bytes_per_pixel  the band being filled
-//   + (136 + 1) * max_active                            active list (raster_active.hpp) + x order
+//   + (136 + 1 + 4) * max_active                        active list (raster_active.hpp), x order
+//                                                       and each slot's clipped span (4 bytes)
 //   + alignment padding (< 8 per array)
 // Stack (not in ram_bytes): the deepest path is the span loop, 2.4 KiB measured on the
 // micro:bit (painted stack); the clipper's buffers are in separate, non-inlined frames.
 // S1 (1106 vertices, 2208 triangles, 240 x 240 RGB565, 1 line, 48 active, 640 pending,
-// 64 shading-cache slots, 1 object) measures 15744 bytes, 13536 with compact_cache; tests/unit/raster_ram.cpp
+// 64 shading-cache slots, 1 object) measures 15936 bytes, 13728 with compact_cache; tests/unit/raster_ram.cpp
 // asserts <= 16384 and <= 14336 from the stats. The peak active count on S1 is 42.
 // Nothing grows with the triangle count except through max_pending, which the caller
 // picks: S1 draws 594 triangles, so 640 is one pass (one scan of the triangle list).
