@@ -157,7 +157,13 @@ RgbQ24 shade_q24(const Material& m, const LightingEnv& env, Vec3<Q2_30> n, Vec3<
         return umul32_wide(mag, mag);
       };
       const uint64_t h2 = sq(hx) + sq(hy) + sq(hz);
-      const int32_t nh = h2 == 0 ? 0 : cos_q30(nl60 + nv60, 60, h2, 60);
+      // N.L + N.V in Q60 overflows int64 only for a non-unit normal or viewer (|v| up to 2,
+      // as a fuzzed view direction has): then halved, one bit less, same cosine to 2^-30.
+      int64_t nlv60 = 0;
+      const int32_t nh = h2 == 0 ? 0
+                         : !__builtin_add_overflow(nl60, nv60, &nlv60)
+                             ? cos_q30(nlv60, 60, h2, 60)
+                             : cos_q30((nl60 >> 1) + (nv60 >> 1), 59, h2, 60);
       u = nh <= 0 ? kOneQ30 : kOneQ30 - nh;
     }
     const Q16_16 ip[3] = {lt.intensity.r, lt.intensity.g, lt.intensity.b};
