@@ -66,7 +66,7 @@ void setup_active(ActiveTriangle& a, const ScreenTriangle& s, int32_t y, int ver
 
 void setup_active(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdges& e, int32_t y,
                   int vertex_of_walk[3]) noexcept {
-  const int32_t py = y * 16 + 8;  // pixel_centre_q4(y); |y| < 2^11
+  const int32_t py = static_cast<int32_t>(pixel_centre_q4(y));  // |y| < 2^11
   int lefts[2] = {0, 0}, rights[2] = {0, 0}, nl = 0, nr = 0, horizontal = -1;
   for (int k = 0; k < 3; ++k) {
     if (e.e[k].a > 0) {

@@ -5,7 +5,6 @@
 namespace fixel {
 namespace {
 
-
 // round(v / 2^s) for s > 0, v * 2^-s modulo 2^64 for s <= 0; then modulo 2^32.
 int32_t scale_wrap(int64_t v, int s) noexcept {
   const uint64_t r = s > 0 ? static_cast<uint64_t>((v + (int64_t{1} << (s - 1))) >> s)
@@ -40,8 +39,9 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdges&
   for (int k = 0; k < 3; ++k) {
     ea[k] = int64_t{e.e[k].a} * 16;
     eb[k] = int64_t{e.e[k].b} * 16;
-    // E_k at the origin's centre (16 o + 8 < 2^15): two exact 32x32->64 products.
-    eo[k] = smul32_wide_small(ox * 16 + 8, e.e[k].a) + smul32_wide_small(oy * 16 + 8, e.e[k].b) + e.e[k].c;
+    // E_k at the origin's centre (< 2^15 in Q.4): two exact 32x32->64 products.
+    eo[k] = smul32_wide_small(static_cast<int32_t>(pixel_centre_q4(ox)), e.e[k].a) +
+            smul32_wide_small(static_cast<int32_t>(pixel_centre_q4(oy)), e.e[k].b) + e.e[k].c;
     const uint64_t mk[3] = {magnitude64(eo[k]), magnitude64(ea[k]), magnitude64(eb[k])};
     for (const uint64_t v : mk) m = v > m ? v : m;
   }

@@ -6,8 +6,6 @@
 namespace fixel {
 namespace {
 
-
-
 // Pixel stores into the line: every 16-bit pixel of a line is 2-byte aligned (lines start
 // 8-byte aligned in the band, strides are even), so these are single STRH / STR even on
 // Cortex-M0, which has no unaligned access (there memcpy would be a library call a pixel).
@@ -299,7 +297,9 @@ constexpr RsqrtKnots make_rsqrt_knots() noexcept {
 }
 constexpr RsqrtKnots kRsqrtKnots = make_rsqrt_knots();
 
-// umul32_wide with Cortex-M0's body inlined also at -Os (a call per product otherwise).
+// umul32_wide with Cortex-M0's body inlined also at -Os (a call per product otherwise), for
+// the per-pixel rsqrt only: making umul32_wide itself always_inline measured no faster on the
+// M0, 580 bytes larger there, and slower on the M3.
 __attribute__((always_inline)) inline uint64_t umul_wide_inl(uint32_t a, uint32_t b) noexcept {
   return kNoLongMultiply ? umul32_wide_portable(a, b) : umul32_wide(a, b);
 }
@@ -317,7 +317,7 @@ inline uint32_t rsqrt_mant1(uint32_t u) noexcept {
 // The low 32 bits of v >> s for s in [2, 30]. 32-bit targets use the halves: there a 64-bit
 // shift by a variable is a library call (Cortex-M0) or a branchy sequence; the same value.
 __attribute__((always_inline)) inline uint32_t low32_shr(int64_t v, int s) noexcept {
-#if defined(__LP64__) || defined(_WIN64)
+#if FIXEL_64BIT
   return static_cast<uint32_t>(static_cast<uint64_t>(v) >> s);
 #else
   const uint64_t w = static_cast<uint64_t>(v);
@@ -328,7 +328,7 @@ __attribute__((always_inline)) inline uint32_t low32_shr(int64_t v, int s) noexc
 // clz(v) & ~1 for v != 0: the even shift that puts v in [2^30, 2^32). Cortex-M0 has no CLZ
 // (__builtin_clz is a library call there): four halving steps instead, the same value.
 __attribute__((always_inline)) inline int even_clz(uint32_t v) noexcept {
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+#if FIXEL_ARM_BASELINE
   int k = 0;
   if (v < (1u << 16)) {
     v <<= 16;
@@ -362,7 +362,7 @@ __attribute__((always_inline)) inline CosScale cos_scale(int64_t len2_q60) noexc
   // modular difference on a degenerate entry) or from 2^60 on there is no usable direction:
   // every cosine is 0 (mant 0).
   if (x - 4u >= (uint64_t{1} << 60) - 4u) return {0, 2};
-#if defined(__LP64__) || defined(_WIN64)
+#if FIXEL_64BIT
   const int k = __builtin_clzll(x) & ~1;  // [4, 60]
   const uint32_t top = static_cast<uint32_t>((x << k) >> 32);
 #else  // the same on 32-bit halves (no 64-bit shift by a variable: a library call on M0)

@@ -114,8 +114,9 @@ struct Frame {
 
 constexpr uint8_t kFreeSlot = 0xFF;
 
-// Sets the slot's SpanBounds from its walks (active_span over the screen's width: the clamped
-// bounds are empty exactly when active_span's are).
+// Sets the slot's SpanBounds from its walks: active_span over the screen's width, clamped
+// instead of tested (branch-free; through active_span S1 Gouraud took 2.4 instructions a
+// pixel more), so the bounds are empty exactly when active_span's are.
 __attribute__((always_inline)) inline void set_bounds(Frame& f, uint8_t slot) noexcept {
   int32_t lo = 0, hi = 0;
   row_bounds(f.act[slot], &lo, &hi);
@@ -123,6 +124,21 @@ __attribute__((always_inline)) inline void set_bounds(Frame& f, uint8_t slot) no
   lo = lo < 0 ? 0 : (lo > w ? w : lo);
   hi = hi < 0 ? 0 : (hi > w ? w : hi);
   f.bounds[slot] = {static_cast<uint16_t>(lo), static_cast<uint16_t>(hi)};
+}
+
+// The vertex shading cache's slot for global vertex gv (null without a cache, or for an index
+// the 16-bit tag cannot name), and whether it holds that vertex.
+inline ShadeSlot* shade_slot(const Frame& f, uint32_t gv) noexcept {
+  return f.shade != nullptr && gv < 0xFFFFu ? &f.shade[gv & f.shade_mask] : nullptr;
+}
+inline uint16_t shade_tag(uint32_t gv) noexcept { return static_cast<uint16_t>(gv + 1u); }
+
+// The source vertex of vertex k of an unclipped piece (its weights are one 1.0, maybe
+// reordered: make_pieces swaps vertices 1 and 2 of a front face).
+inline int source_vertex(const TrianglePiece& p, int k) noexcept {
+  int j = 0;
+  while (j < 2 && p.bary_q30[k][j] == 0) ++j;
+  return j;
 }
 
 bool indices_ok(const Mesh& m, const MeshTriangle& t) noexcept {
@@ -462,12 +478,12 @@ __attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
   // without transforming x and y again; only the depths are computed (or found in the
   // shading cache, which activate_pieces fills from unclipped triangles like this one).
   ScreenVertex sv[3];
-  const bool cached = f.shade != nullptr && f.scene->objects[o].shading != Shading::flat;  // flat stores none
+  const bool cached = f.scene->objects[o].shading != Shading::flat;  // flat stores none
   for (int k = 0; k < 3; ++k) {
     const uint32_t gv = of.vbase + tri.v[k];
     const CachedVertex& c = f.cache[gv];
-    const ShadeSlot* s = cached ? &f.shade[gv & f.shade_mask] : nullptr;
-    if (s != nullptr && gv < 0xFFFFu && s->tag == gv + 1u) {
+    const ShadeSlot* s = cached ? shade_slot(f, gv) : nullptr;
+    if (s != nullptr && s->tag == shade_tag(gv)) {
       sv[k] = {c.x_q4, c.y_q4, s->z_q28};
       continue;
     }
@@ -535,27 +551,19 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   // Not zero-initialised (a memset call each on M0 -Os): every element is written before it
   // is read, on the paths that read it.
   uint32_t src_z[3];  // unclipped: source vertex k's depth, from the piece
-  if (!clipped) {
-    for (int k = 0; k < 3; ++k) {
-      int j = 0;  // the source vertex of piece vertex k (identity weights, maybe reordered)
-      while (j < 2 && pieces[0].bary_q30[k][j] == 0) ++j;
-      src_z[j] = pieces[0].s.v[k].z_q28;
-    }
-  }
-  if (f.shade != nullptr && mesh.normals != nullptr &&
+  if (!clipped)
+    for (int k = 0; k < 3; ++k) src_z[source_vertex(pieces[0], k)] = pieces[0].s.v[k].z_q28;
+  if (mesh.normals != nullptr &&
       (so.shading == Shading::gouraud || (so.shading == Shading::phong && !clipped))) {
     for (int k = 0; k < 3; ++k) {
-      const uint32_t gv = of.vbase + tri.v[k];
-      if (gv >= 0xFFFFu) continue;  // the 16-bit tag cannot name it
-      slot[k] = &f.shade[gv & f.shade_mask];
-      hit[k] = slot[k]->tag == gv + 1u;
+      slot[k] = shade_slot(f, of.vbase + tri.v[k]);
+      hit[k] = slot[k] != nullptr && slot[k]->tag == shade_tag(of.vbase + tri.v[k]);
       if (hit[k])
         for (int c = 0; c < 3; ++c) cached[k][c] = slot[k]->v[c];
     }
   }
   auto store = [&](int k, uint16_t a, uint16_t b, uint16_t c) {
-    if (slot[k] != nullptr && !clipped)
-      *slot[k] = {static_cast<uint16_t>(of.vbase + tri.v[k] + 1u), {a, b, c}, src_z[k]};
+    if (slot[k] != nullptr && !clipped) *slot[k] = {shade_tag(of.vbase + tri.v[k]), {a, b, c}, src_z[k]};
   };
   Vec3<Q2_30> vn[3];
   if (so.shading != Shading::flat) {
@@ -623,8 +631,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
       // Source weights of piece vertex k (identity unless clipped; a flipped unclipped
       // triangle has rows 1 and 2 swapped).
       const int32_t* b = p.bary_q30[k];
-      int j = 0;  // the source vertex, when identity
-      while (j < 2 && b[j] == 0) ++j;
+      const int j = source_vertex(p, k);  // the source vertex, when identity
       if (so.shading == Shading::gouraud) {
         for (int c = 0; c < 3; ++c) {
           int64_t v = src_color[j][c];
@@ -699,6 +706,8 @@ struct RowShader {
   int32_t y;
   uint8_t* line;
   uint32_t covered = 0, shaded = 0;
+  // The span context, built once a row per object: kept in Frame across rows instead, and
+  // read through the reference, it measured 1.3 instructions a pixel slower (S1 Gouraud).
   int ctx_object = -1;  // the object `ctx` was built for
   SpanContext ctx{};
 

@@ -18,7 +18,8 @@
 #include <stdint.h>
 #include <type_traits>
 
-#include "fixel/recip.hpp"  // udiv32_by16_seeded: udiv64_32_portable's digits on M0
+#include "fixel/recip.hpp"  // udiv32_by16: udiv64_32_portable's digits
+#include "fixel/target.hpp"
 
 namespace fixel {
 
@@ -32,13 +33,9 @@ constexpr uint64_t magnitude64(int64_t v) noexcept {
 
 // ---- exact wide products ------------------------------------------------------------------
 
-// Cortex-M0/M0+ and ARMv8-M baseline multiply 32x32->32 only (a 64-bit product is an
-// __aeabi_lmul call): there the wide products below are built from 16-bit halves.
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
-inline constexpr bool kNoLongMultiply = true;
-#else
-inline constexpr bool kNoLongMultiply = false;
-#endif
+// Cortex-M0/M0+ and ARMv8-M baseline multiply 32x32->32 only (target.hpp): there the wide
+// products below are built from 16-bit halves.
+inline constexpr bool kNoLongMultiply = FIXEL_ARM_BASELINE != 0;
 
 // a * b exactly, with four 16x16->32 multiplies: what Cortex-M0 (MULS is 32x32->32) can do
 // without a library call. Always available so that tests can compare it with the native product.
@@ -66,12 +63,14 @@ constexpr int64_t smul32_wide_portable(int32_t a, int32_t b) noexcept {
   return static_cast<int64_t>(p);
 }
 
+// The halves of a: a = high16(a) 2^16 + low16(a), 0 <= low16(a) < 2^16 (arithmetic shift).
+constexpr int32_t high16(int32_t a) noexcept { return a >> 16; }
+constexpr int32_t low16(int32_t a) noexcept { return static_cast<int32_t>(static_cast<uint32_t>(a) & 0xFFFFu); }
+
 // a * b exactly for a 16-bit b (Q4.12 positions, Q1.15 normals): two 32-bit multiplies of
 // the halves of a (|hi b| <= 2^30, |lo b| < 2^31) on Cortex-M0, the native product elsewhere.
 constexpr int64_t smul32x16_wide_portable(int32_t a, int16_t b) noexcept {
-  const int32_t hi = a >> 16;  // arithmetic: a = hi 2^16 + lo, 0 <= lo < 2^16
-  const int32_t lo = static_cast<int32_t>(static_cast<uint32_t>(a) & 0xFFFFu);
-  return int64_t{hi * b} * 65536 + int64_t{lo * b};
+  return int64_t{high16(a) * b} * 65536 + int64_t{low16(a) * b};
 }
 constexpr int64_t smul32x16_wide(int32_t a, int16_t b) noexcept {
   return kNoLongMultiply ? smul32x16_wide_portable(a, b) : static_cast<int64_t>(a) * b;
@@ -82,9 +81,8 @@ constexpr int64_t smul32x16_wide(int32_t a, int16_t b) noexcept {
 // 64-bit shift instead of three 64-bit combines. |hi b| <= 2^30 and |lo b| < 2^31.
 constexpr int64_t dot3_32x16_wide_portable(int32_t a0, int32_t a1, int32_t a2, int16_t b0, int16_t b1,
                                            int16_t b2) noexcept {
-  auto lo = [](int32_t a) { return static_cast<int32_t>(static_cast<uint32_t>(a) & 0xFFFFu); };
-  const int64_t hi_sum = int64_t{(a0 >> 16) * b0} + int64_t{(a1 >> 16) * b1} + int64_t{(a2 >> 16) * b2};
-  const int64_t lo_sum = int64_t{lo(a0) * b0} + int64_t{lo(a1) * b1} + int64_t{lo(a2) * b2};
+  const int64_t hi_sum = int64_t{high16(a0) * b0} + int64_t{high16(a1) * b1} + int64_t{high16(a2) * b2};
+  const int64_t lo_sum = int64_t{low16(a0) * b0} + int64_t{low16(a1) * b1} + int64_t{low16(a2) * b2};
   return hi_sum * 65536 + lo_sum;
 }
 constexpr int64_t dot3_32x16_wide(int32_t a0, int32_t a1, int32_t a2, int16_t b0, int16_t b1, int16_t b2) noexcept {
@@ -148,7 +146,7 @@ constexpr S saturate(int64_t v) noexcept {
 // not call __aeabi_lasr; the result is identical to the plain 64-bit expression.
 constexpr int64_t shift_right_round64(int64_t v, int s) noexcept {
   if (s <= 0) return v;
-#if !defined(__ARM_ARCH_6M__) && !defined(__ARM_ARCH_8M_BASE__)
+#if !FIXEL_ARM_BASELINE
   {  // cores with 64-bit shifts in hardware or inline: the same result, directly
     const uint64_t w = static_cast<uint64_t>(v) + (uint64_t{1} << (s - 1));
     const bool over = v >= 0 && static_cast<int64_t>(w) < 0;
@@ -222,11 +220,7 @@ constexpr int64_t div_round64(int64_t num, int64_t den) noexcept {
 // 64-bit targets divide 64-bit integers in one instruction; 32-bit ones call a library
 // routine. The helpers below pick the cheaper exact method per target: the results are the
 // same integers either way, so images stay bit-identical between host and MCU.
-#if defined(__LP64__) || defined(_WIN64)
-#define FIXEL_NATIVE_DIV64 1
-#else
-#define FIXEL_NATIVE_DIV64 0
-#endif
+#define FIXEL_NATIVE_DIV64 FIXEL_64BIT
 
 // n / d for a 64-bit n and a 32-bit d != 0 whose quotient fits 32 bits ((n >> 32) < d),
 // exactly (the remainder too, if asked), with 32-bit divisions and products only: Knuth's
@@ -240,25 +234,17 @@ constexpr uint32_t udiv64_32_portable(uint64_t n, uint32_t d, uint32_t* rem = nu
   const uint32_t un32 = s == 0 ? u1 : (u1 << s) | (u0 >> (32 - s));
   const uint32_t un10 = u0 << s;
   const uint32_t un1 = un10 >> 16, un0 = un10 & 0xFFFFu;
-  // Each quotient digit divides by vn1 in [2^15, 2^16): where there is no divide instruction
-  // (Cortex-M0: __udivsi3, ~100 instructions) by the exact reciprocal instead.
-  auto digit = [vn1](uint32_t num, uint32_t* r) {
-#if defined(__ARM_ARCH) && !defined(__ARM_FEATURE_IDIV)
-    return udiv32_by16_seeded(num, vn1, r);
-#else
-    *r = num % vn1;
-    return num / vn1;
-#endif
-  };
+  // Each quotient digit divides by vn1 in [2^15, 2^16) (udiv32_by16: by the exact reciprocal
+  // where there is no divide instruction).
   uint32_t rhat = 0;
-  uint32_t q1 = digit(un32, &rhat);
+  uint32_t q1 = udiv32_by16(un32, vn1, &rhat);
   while (q1 > 0xFFFFu || q1 * vn0 > ((rhat << 16) | un1)) {
     --q1;
     rhat += vn1;
     if (rhat > 0xFFFFu) break;
   }
   const uint32_t un21 = (un32 << 16) + un1 - q1 * v;  // modulo 2^32, as the algorithm needs
-  uint32_t q0 = digit(un21, &rhat);
+  uint32_t q0 = udiv32_by16(un21, vn1, &rhat);
   while (q0 > 0xFFFFu || q0 * vn0 > ((rhat << 16) | un0)) {
     --q0;
     rhat += vn1;

@@ -1,8 +1,11 @@
-// Reciprocals for the span loop without a divide instruction. Owns recip31 and its
-// division-free form recip31_seeded, which returns the same quotient.
+// Reciprocals and 32 / 16 divisions without a divide instruction. Owns recip31 and
+// udiv32_by16, and their division-free forms recip31_seeded and udiv32_by16_seeded, which
+// return the same quotients.
 #pragma once
 
 #include <stdint.h>
+
+#include "fixel/target.hpp"
 
 namespace fixel {
 namespace detail {
@@ -53,14 +56,22 @@ constexpr uint32_t udiv32_by16_seeded(uint32_t n, uint32_t d, uint32_t* rem) noe
   return q;
 }
 
-// floor(2^31 / d) for d in [2^15, 2^16): the division where the core has a divide
-// instruction, the seeded form where it is a library call of some 50 instructions
-// (Cortex-M0, ARM926); the same value either way.
+// floor(2^31 / d) for d in [2^15, 2^16), and floor(n / d) with its remainder: the division
+// where the core has a divide instruction, the seeded forms where it is a library call
+// (Cortex-M0, ARM926; target.hpp); the same values either way.
 inline uint32_t recip31(uint32_t d) noexcept {
-#if defined(__ARM_ARCH) && !defined(__ARM_FEATURE_IDIV)
+#if FIXEL_NO_DIVIDE
   return recip31_seeded(d);
 #else
   return (1u << 31) / d;
+#endif
+}
+constexpr uint32_t udiv32_by16(uint32_t n, uint32_t d, uint32_t* rem) noexcept {
+#if FIXEL_NO_DIVIDE
+  return udiv32_by16_seeded(n, d, rem);
+#else
+  *rem = n % d;
+  return n / d;
 #endif
 }
 
