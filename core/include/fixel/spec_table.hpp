@@ -160,14 +160,11 @@ struct SpecCursor {
   uint32_t m;
   uint32_t sh;
 
-  __attribute__((always_inline)) constexpr uint32_t operator()(int32_t u_q30) const noexcept {
-    if (u_q30 >= static_cast<int32_t>(u_stop)) return 0;
-    if (u_q30 <= 0) return v[0];
-    return inside(static_cast<uint32_t>(u_q30));
-  }
-  // The same for a wider u (an unsaturated 1 - R.V, phong_u_wide).
-  __attribute__((always_inline)) constexpr uint32_t operator()(int64_t u_q30) const noexcept {
-    if (u_q30 >= static_cast<int64_t>(u_stop)) return 0;
+  // u as int32, or as int64 for a wider u (an unsaturated 1 - R.V, phong_u_wide).
+  template <class I>
+  __attribute__((always_inline)) constexpr uint32_t operator()(I u_q30) const noexcept {
+    static_assert(std::is_same<I, int32_t>::value || std::is_same<I, int64_t>::value, "int32 or int64");
+    if (u_q30 >= static_cast<I>(u_stop)) return 0;
     if (u_q30 <= 0) return v[0];
     return inside(static_cast<uint32_t>(u_q30));
   }
