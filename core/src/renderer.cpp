@@ -108,6 +108,7 @@ struct Frame {
   uint8_t* xorder;       // the n_act used slots, sorted by span start before each row
   SpanBounds* bounds;    // per slot: its span on the current row
   int n_act;
+  int n_sorted;          // xorder[0 .. n_sorted) is sorted (the rest: activated since)
   int max_act;
   int free_hint;         // where the search for a free slot starts
 };
@@ -671,34 +672,28 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
 
 // ---- per row -------------------------------------------------------------------------------
 
-// Insertion sort of the x order by span start (SpanBounds::lo): the order changes little
-// from row to row. The depth line is free until visibility is resolved, so when it is long
-// enough it holds the keys (span start times 256, plus the slot).
+// Inserts the slot at xorder[m] into the sorted xorder[0 .. m) by span start
+// (SpanBounds::lo), after the entries with the same start.
+__attribute__((always_inline)) inline void insert_by_start(Frame& f, int m, uint8_t slot, int32_t lo) noexcept {
+  int j = m;
+  while (j > 0 && f.bounds[f.xorder[j - 1]].lo > lo) {
+    f.xorder[j] = f.xorder[j - 1];
+    --j;
+  }
+  f.xorder[j] = slot;
+}
+
+// The x order by span start for this row: advance_row kept xorder[0 .. n_sorted) sorted as it
+// moved the walks, so only the entries activated since (appended) are inserted. (Sorting
+// the whole list each row, S1 Gouraud spent 8 instructions a covered pixel here.) The order
+// among equal starts does not matter: such spans overlap, and a cluster's winners depend
+// on depth and submission order only.
 void sort_row(Frame& f) noexcept {
-  if (f.n_act <= f.vp.width) {
-    int32_t* key = f.depth;
-    for (int i = 0; i < f.n_act; ++i) {
-      const int32_t v = int32_t{f.bounds[f.xorder[i]].lo} * 256 + f.xorder[i];
-      int j = i;
-      while (j > 0 && key[j - 1] > v) {
-        key[j] = key[j - 1];
-        --j;
-      }
-      key[j] = v;
-    }
-    for (int i = 0; i < f.n_act; ++i) f.xorder[i] = static_cast<uint8_t>(key[i] & 0xFF);
-    return;
-  }
-  for (int i = 1; i < f.n_act; ++i) {
+  for (int i = f.n_sorted; i < f.n_act; ++i) {
     const uint8_t s = f.xorder[i];
-    const int32_t k = f.bounds[s].lo;
-    int j = i;
-    while (j > 0 && f.bounds[f.xorder[j - 1]].lo > k) {
-      f.xorder[j] = f.xorder[j - 1];
-      --j;
-    }
-    f.xorder[j] = s;
+    insert_by_start(f, i, s, f.bounds[s].lo);
   }
+  f.n_sorted = f.n_act;
 }
 
 struct RowShader {
@@ -814,8 +809,12 @@ __attribute__((noinline)) void render_row(Frame& f, int32_t y, uint8_t* line) no
   f.st->pixels_shaded += rs.shaded;
 }
 
+// Moves the entries' walks to row next_y, frees the finished ones, and keeps the x order
+// sorted by the new span starts (they change little from row to row: nearly always one
+// compare against the previous entry's start, which is in a register).
 void advance_row(Frame& f, int32_t next_y) noexcept {
   int m = 0;
+  int32_t last_lo = 0;  // the largest start in xorder[0 .. m): xorder[m - 1]'s
   for (int i = 0; i < f.n_act; ++i) {
     const uint8_t slot = f.xorder[i];
     ActiveTriangle& a = f.act[slot];
@@ -825,9 +824,16 @@ void advance_row(Frame& f, int32_t next_y) noexcept {
     }
     advance_active(a);
     set_bounds(f, slot);
-    f.xorder[m++] = slot;
+    const int32_t lo = f.bounds[slot].lo;
+    if (m == 0 || lo >= last_lo) {  // already in place (positions m .. i are read)
+      f.xorder[m++] = slot;
+      last_lo = lo;
+    } else {
+      insert_by_start(f, m++, slot, lo);
+    }
   }
   f.n_act = m;
+  f.n_sorted = m;
 }
 
 bool scene_valid(const Scene& s, const RenderTarget& t, const RendererLimits* l) noexcept {
@@ -914,6 +920,7 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   f.bounds = reinterpret_cast<SpanBounds*>(base + lay.bounds);
   f.max_act = limits_.max_active;
   f.n_act = 0;
+  f.n_sorted = 0;
   f.free_hint = 0;
   for (int i = 0; i < f.max_act; ++i) f.act[i].shading = kFreeSlot;
 
