@@ -184,8 +184,8 @@ bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out, bool with_
   const int32_t w = eye.z.raw == INT32_MIN ? INT32_MAX : -eye.z.raw;  // no overflow
   if (eye.z.raw == INT32_MIN || w < vp.near_plane.raw || w > vp.far_plane.raw) return false;
   const int64_t den = int64_t{w} << 12;  // f x / w in Q.4 = f.raw x.raw / (w.raw 2^12)
-  const int64_t ox = div_round64_den32(int64_t{vp.focal_px.raw} * eye.x.raw, den);
-  const int64_t oy = div_round64_den32(int64_t{vp.focal_px.raw} * eye.y.raw, den);
+  const int64_t ox = div_round64_den32(smul32_wide(vp.focal_px.raw, eye.x.raw), den);
+  const int64_t oy = div_round64_den32(smul32_wide(vp.focal_px.raw, eye.y.raw), den);
   const int64_t sx = int64_t{vp.width} * 8 + ox;
   const int64_t sy = int64_t{vp.height} * 8 - oy;
   const int64_t g = int64_t{vp.guard_px} * 16;

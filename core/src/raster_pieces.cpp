@@ -35,20 +35,22 @@ int64_t floor_div_fast(int64_t n, int64_t d) noexcept {
 EdgeWalk make_walk(const EdgeFn& e, int64_t r, int32_t need) noexcept {
   EdgeWalk w{};
   if (e.a > 0) {  // left: x = ceil((need - r) / d); per row the numerator drops by 16B
-    const int64_t d = int64_t{e.a} * 16, n = need - r;
+    // 16 A and 16 B fit int32 (|A|, |B| < 2^16): int32 products, which -Os otherwise makes
+    // __aeabi_lmul calls on Cortex-M0.
+    const int64_t d = int32_t{e.a * 16}, n = need - r;
     const int64_t x = -floor_div_fast(-n, d);
     w.x = static_cast<int32_t>(x);
     w.f = static_cast<int32_t>(d - 1 - (smul32_wide_small(static_cast<int32_t>(x), static_cast<int32_t>(d)) - n));
-    const int64_t t = -int64_t{e.b} * 16, q = floor_div_fast(t, d);
+    const int64_t t = int32_t{-e.b * 16}, q = floor_div_fast(t, d);
     w.qs = static_cast<int32_t>(q);
     w.rs = static_cast<int32_t>(t - smul32_wide_small(w.qs, static_cast<int32_t>(d)));
     w.d = static_cast<int32_t>(d);
   } else {  // right: x = floor((r - need) / d) + 1; per row the numerator grows by 16B
-    const int64_t d = -int64_t{e.a} * 16, m = r - need;
+    const int64_t d = int32_t{-e.a * 16}, m = r - need;
     const int64_t x = floor_div_fast(m, d);
     w.x = static_cast<int32_t>(x + 1);
     w.f = static_cast<int32_t>(m - smul32_wide_small(static_cast<int32_t>(x), static_cast<int32_t>(d)));
-    const int64_t t = int64_t{e.b} * 16, q = floor_div_fast(t, d);
+    const int64_t t = int32_t{e.b * 16}, q = floor_div_fast(t, d);
     w.qs = static_cast<int32_t>(q);
     w.rs = static_cast<int32_t>(t - smul32_wide_small(w.qs, static_cast<int32_t>(d)));
     w.d = static_cast<int32_t>(d);

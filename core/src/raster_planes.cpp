@@ -5,11 +5,22 @@
 namespace fixel {
 namespace {
 
-// round(v / 2^s) for s > 0, v * 2^-s modulo 2^64 for s <= 0; then modulo 2^32.
+// round(v / 2^s) for s > 0, v * 2^-s modulo 2^64 for s <= 0; then modulo 2^32. s in
+// [-63, 63], and v + 2^(s-1) does not overflow (set_planes' sums are below 2^62).
 int32_t scale_wrap(int64_t v, int s) noexcept {
+#if FIXEL_ARM_BASELINE
+  // Only the low word is kept, so it comes from 32-bit shifts of the halves: Cortex-M0 would
+  // call __aeabi_llsl and __aeabi_lasr for the 64-bit shifts (twelve a triangle). Same value.
+  if (s <= 0) return -s < 32 ? static_cast<int32_t>(static_cast<uint32_t>(v) << -s) : 0;
+  const uint64_t w = static_cast<uint64_t>(v) + shl64(1, s - 1);
+  const uint32_t lo = static_cast<uint32_t>(w), hi = static_cast<uint32_t>(w >> 32);
+  if (s < 32) return static_cast<int32_t>((lo >> s) | (hi << (32 - s)));
+  return static_cast<int32_t>(hi) >> (s - 32);  // arithmetic: GCC and Clang shift signed values so
+#else
   const uint64_t r = s > 0 ? static_cast<uint64_t>((v + (int64_t{1} << (s - 1))) >> s)
                            : static_cast<uint64_t>(v) << -s;
   return static_cast<int32_t>(static_cast<uint32_t>(r));
+#endif
 }
 
 }  // namespace

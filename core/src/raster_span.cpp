@@ -207,6 +207,11 @@ constexpr Rcp16 make_rcp16() noexcept {
   return t;
 }
 constexpr Rcp16 kRcp16 = make_rcp16();
+// A call at -Os, as GCC chose with three span writers to instantiate: with two it inlined
+// this into the Gouraud span loop, which then took 1.6 instructions a pixel more (Cortex-M0).
+#if defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
 inline int32_t step_toward_zero(int32_t s, int32_t e, int32_t n) noexcept {
   const int32_t diff = e - s;
   const uint32_t m = diff < 0 ? 0u - static_cast<uint32_t>(diff) : static_cast<uint32_t>(diff);
@@ -607,6 +612,15 @@ void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, in
             static_cast<uint32_t>(y), dither);
 }
 
+// RGB888 has its own pixel writer where the build optimises for speed; at -Os (the Cortex-M0
+// build, whose panels take 16-bit pixels) it goes through pack_pixel instead, which keeps
+// one Gouraud and one Phong span loop (about 2.8 KB) out of the code.
+#if defined(__OPTIMIZE_SIZE__)
+constexpr bool kWriter888 = false;
+#else
+constexpr bool kWriter888 = true;
+#endif
+
 SpanContext make_span_context(PixelFormat format, bool dither, bool affine, const Viewport* vp,
                               const Material* material, const LightingEnv* env,
                               const FastShading* fast) noexcept {
@@ -614,7 +628,7 @@ SpanContext make_span_context(PixelFormat format, bool dither, bool affine, cons
   if (bits_per_pixel(format) == 16 && !dither) {
     c.writer = SpanWriter::rgb16;
     c.lut = &kLut565[static_cast<int>(format)];
-  } else if (format == PixelFormat::rgb888) {
+  } else if (kWriter888 && format == PixelFormat::rgb888) {
     c.writer = SpanWriter::rgb888;
   }
   return c;
@@ -630,7 +644,7 @@ uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, in
       if (c.writer == SpanWriter::rgb16) {
         shade_gouraud(a, y, x0, x1, Writer565{line, lut});
       } else if (c.writer == SpanWriter::rgb888) {
-        shade_gouraud(a, y, x0, x1, Writer888{line});
+        if constexpr (kWriter888) shade_gouraud(a, y, x0, x1, Writer888{line});
       } else {
         shade_gouraud(a, y, x0, x1, WriterAny{&c, line, y});
       }
@@ -640,7 +654,7 @@ uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, in
         if (c.writer == SpanWriter::rgb16) {
           shade_phong_fast(c, a, y, x0, x1, Writer565{line, lut});
         } else if (c.writer == SpanWriter::rgb888) {
-          shade_phong_fast(c, a, y, x0, x1, Writer888{line});
+          if constexpr (kWriter888) shade_phong_fast(c, a, y, x0, x1, Writer888{line});
         } else {
           shade_phong_fast(c, a, y, x0, x1, WriterAny{&c, line, y});
         }

@@ -478,27 +478,26 @@ __attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
   // Not clipped: pass 1 culled with these cached integers, so this is make_pieces' result
   // without transforming x and y again; only the depths are computed (or found in the
   // shading cache, which activate_pieces fills from unclipped triangles like this one).
-  ScreenVertex sv[3];
+  // Built whole, not assigned into default-constructed arrays: ScreenVertex zero-initialises,
+  // which is a memset call per array on Cortex-M0 at -Os.
   const bool cached = f.scene->objects[o].shading != Shading::flat;  // flat stores none
-  for (int k = 0; k < 3; ++k) {
+  auto screen_vertex = [&](int k) -> ScreenVertex {
     const uint32_t gv = of.vbase + tri.v[k];
     const CachedVertex& c = f.cache[gv];
     const ShadeSlot* s = cached ? shade_slot(f, gv) : nullptr;
-    if (s != nullptr && s->tag == shade_tag(gv)) {
-      sv[k] = {c.x_q4, c.y_q4, s->z_q28};
-      continue;
-    }
+    if (s != nullptr && s->tag == shade_tag(gv)) return {c.x_q4, c.y_q4, s->z_q28};
     const Q16_16 w = Q16_16::from_raw(-eye_depth(of.xf, mesh.positions[tri.v[k]]).raw);
-    sv[k] = {c.x_q4, c.y_q4, depth_q28(f.vp, w)};
-  }
-  TrianglePiece p;
+    return {c.x_q4, c.y_q4, depth_q28(f.vp, w)};
+  };
+  const ScreenVertex sv[3] = {screen_vertex(0), screen_vertex(1), screen_vertex(2)};
+  // Oriented (area2 > 0): a front face has vertices 1 and 2 swapped. The weights say which
+  // source vertex each piece vertex is; w_q16 is not used by the renderer.
   const bool front = signed_area2(sv[0], sv[1], sv[2]) < 0;
-  const int order[3] = {0, front ? 2 : 1, front ? 1 : 2};  // orient: area2 > 0
-  for (int k = 0; k < 3; ++k) {
-    p.s.v[k] = sv[order[k]];
-    p.w_q16[k] = 0;  // not used by the renderer
-    for (int j = 0; j < 3; ++j) p.bary_q30[k][j] = j == order[k] ? (1 << 30) : 0;
-  }
+  const int32_t one = 1 << 30;
+  const int32_t b1 = front ? 0 : one, b2 = front ? one : 0;
+  const TrianglePiece p{{{sv[0], front ? sv[2] : sv[1], front ? sv[1] : sv[2]}},
+                        {0, 0, 0},
+                        {{one, 0, 0}, {0, b1, b2}, {0, b2, b1}}};
   activate_pieces(f, src, y, &p, 1, false, nullptr);
 }
 
@@ -530,8 +529,8 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   // Per-source-vertex shading inputs.
   const Material& mat = *so.material;
   const LightingEnv& env = f.scene->lighting;
-  PixelRgb8 flat_colour{};
-  Vec3<Q2_30> fn{};
+  PixelRgb8 flat_colour;  // set (flat) before it is read, as fn (face())
+  Vec3<Q2_30> fn;
   bool have_fn = false;
   auto face = [&]() {
     if (!have_fn) {
