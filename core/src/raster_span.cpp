@@ -37,8 +37,14 @@ constexpr QuantLut kQ6 = make_lut(63);
 // The four 16-bit formats: each 8-bit channel's share of the output value, rounded to
 // 5/6 bits (exactly quantize8 with kRoundThreshold), shifted into place and byte-ordered
 // for a native 16-bit store, so a pixel is three loads, two ORs and one store.
+// One array, red then green then blue (256 entries each), so that the pixel loop indexes all
+// three from one base register: Cortex-M0 has eight low registers, and with three table
+// bases its Gouraud loop spilled (29 instructions a pixel).
 struct Lut565 {
-  uint16_t r[256], g[256], b[256];
+  uint16_t v[3 * 256];
+  constexpr uint16_t r(uint32_t i) const noexcept { return v[i]; }
+  constexpr uint16_t g(uint32_t i) const noexcept { return v[256 + i]; }
+  constexpr uint16_t b(uint32_t i) const noexcept { return v[512 + i]; }
 };
 constexpr uint16_t to_memory_order(uint32_t v, bool big_endian) noexcept {
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
@@ -52,9 +58,9 @@ constexpr Lut565 make_565(bool big_endian, bool bgr) noexcept {
   Lut565 l{};
   for (uint32_t i = 0; i < 256; ++i) {
     const uint32_t q5 = kQ5.v[i], q6 = kQ6.v[i];
-    l.r[i] = to_memory_order(bgr ? q5 : q5 << 11, big_endian);
-    l.g[i] = to_memory_order(q6 << 5, big_endian);
-    l.b[i] = to_memory_order(bgr ? q5 << 11 : q5, big_endian);
+    l.v[i] = to_memory_order(bgr ? q5 : q5 << 11, big_endian);
+    l.v[256 + i] = to_memory_order(q6 << 5, big_endian);
+    l.v[512 + i] = to_memory_order(bgr ? q5 << 11 : q5, big_endian);
   }
   return l;
 }
@@ -69,23 +75,27 @@ struct Writer565 {
   uint8_t* line;
   const Lut565* lut;
   void put(int32_t x, uint32_t r, uint32_t g, uint32_t b) const noexcept {
-    const uint16_t v = static_cast<uint16_t>(lut->r[r] | lut->g[g] | lut->b[b]);
+    const uint16_t v = static_cast<uint16_t>(lut->r(r) | lut->g(g) | lut->b(b));
     store16(line + 2 * x, v);
   }
-  // n pixels from x: channels 8.16 (+ 0.5 folded in) stepped linearly. The values stay in
-  // [0, 256 << 16) (shade_gouraud), so unsigned modular steps are exact and index directly.
+  // n >= 1 pixels from x: channels 8.16 (+ 0.5 folded in) stepped linearly. The values stay in
+  // [0, 256 << 16) (shade_gouraud), so unsigned modular steps are exact and index directly;
+  // green and blue carry their table's offset (256 and 512 entries) in the integer part.
   void run(int32_t x, int32_t n, uint32_t r, uint32_t g, uint32_t b, uint32_t dr, uint32_t dg,
            uint32_t db) const noexcept {
-    const uint16_t *lr = lut->r, *lg = lut->g, *lb = lut->b;
+    const uint16_t* t = lut->v;
+    g += 256u << 16;
+    b += 512u << 16;
     uint8_t* p = line + 2 * x;
     uint8_t* const end = p + 2 * n;
-    for (; p != end; p += 2) {
-      const uint16_t v = static_cast<uint16_t>(lr[r >> 16] | lg[g >> 16] | lb[b >> 16]);
+    do {  // n >= 1 (every caller): the test at the bottom, one branch a pixel
+      const uint16_t v = static_cast<uint16_t>(t[r >> 16] | t[g >> 16] | t[b >> 16]);
       store16(p, v);
       r += dr;
       g += dg;
       b += db;
-    }
+      p += 2;
+    } while (p != end);
   }
 };
 
@@ -167,6 +177,14 @@ struct GouraudEval {
     return static_cast<int32_t>(v > (255u << 16) ? 255u << 16 : v);
   }
 
+  // The reciprocal of a positive D with the entry's common shift gs: (D >> gs) clamped to
+  // [2^14, 2^16) (it is in [2^14, 2^16] at covered pixels), then 2^31 / it in (2^15, 2^17].
+  static uint32_t recip_shifted(uint32_t den, int gs) noexcept {
+    uint32_t q = den >> gs;
+    q = q > 0xFFFFu ? 0xFFFFu : (q < (1u << 14) ? 1u << 14 : q);
+    return q >= (1u << 15) ? recip31(q) : recip31(q << 1) << 1;
+  }
+
   // The colour dx pixels right of x0.
   FIXEL_GOURAUD_AT_INLINE void at(int32_t dx, int32_t out[3]) const noexcept {
     const uint32_t u = static_cast<uint32_t>(dx);
@@ -178,9 +196,7 @@ struct GouraudEval {
     uint32_t q = static_cast<uint32_t>(den);
     // Written out per channel: -O2 does not unroll a 3-trip loop over arrays.
     if (gs != kNoDShift) {  // the entry's common shift: D >> gs in [2^14, 2^16]
-      q >>= gs;
-      q = q > 0xFFFFu ? 0xFFFFu : (q < (1u << 14) ? 1u << 14 : q);
-      const uint32_t r = q >= (1u << 15) ? recip31(q) : recip31(q << 1) << 1;  // (2^15, 2^17]
+      const uint32_t r = recip_shifted(q, gs);
       out[0] = channel<false>(nr + dr * u, gs, 0, r);
       out[1] = channel<false>(ng + dg * u, gs, 0, r);
       out[2] = channel<false>(nb + db * u, gs, 0, r);
@@ -219,12 +235,55 @@ inline int32_t step_toward_zero(int32_t s, int32_t e, int32_t n) noexcept {
   return diff < 0 ? -q : q;
 }
 
+// shade_gouraud for the common case, written straight: an entry with its common shift
+// (d_shift) and a span of at most kGouraudSegment pixels, so one segment: exact at both ends,
+// linear between (n >= 3), the same values as the general loop below. S1 Gouraud: nearly
+// every span; host -N instructions a covered pixel (SHORT_NOTE).
+template <class W>
+__attribute__((always_inline)) inline void shade_gouraud_short(const ActiveTriangle& a, int32_t y, int32_t x0,
+                                                             int32_t n, const W& out) noexcept {
+  const Plane* p = a.v.gouraud;
+  const int gs = a.d_shift;
+  const uint32_t nr = plane_at(p[0], a, x0, y), ng = plane_at(p[1], a, x0, y);
+  const uint32_t nb = plane_at(p[2], a, x0, y), nd = plane_at(p[3], a, x0, y);
+  // GouraudEval::at: D <= 0 cannot happen at a covered pixel; it gives 0 (r = 0 does).
+  auto rcp = [gs](uint32_t den) {
+    return static_cast<int32_t>(den) > 0 ? GouraudEval::recip_shifted(den, gs) : 0u;
+  };
+  auto ch = [gs](uint32_t num, uint32_t r) { return GouraudEval::channel<false>(num, gs, 0, r); };
+  auto rnd = [](int32_t v) { return static_cast<uint32_t>(v + 32768) >> 16; };  // + 0.5: 8 bits
+  const uint32_t r0 = rcp(nd);
+  const int32_t sr = ch(nr, r0), sg = ch(ng, r0), sb = ch(nb, r0);
+  if (n == 1) {
+    out.put(x0, rnd(sr), rnd(sg), rnd(sb));
+    return;
+  }
+  const uint32_t m = static_cast<uint32_t>(n - 1);  // the last pixel
+  const uint32_t r1 = rcp(nd + static_cast<uint32_t>(p[3].dx) * m);
+  const int32_t er = ch(nr + static_cast<uint32_t>(p[0].dx) * m, r1);
+  const int32_t eg = ch(ng + static_cast<uint32_t>(p[1].dx) * m, r1);
+  const int32_t eb = ch(nb + static_cast<uint32_t>(p[2].dx) * m, r1);
+  if (n == 2) {
+    out.put(x0, rnd(sr), rnd(sg), rnd(sb));
+    out.put(x0 + 1, rnd(er), rnd(eg), rnd(eb));
+    return;
+  }
+  const int32_t k = n - 1;
+  auto u = [](int32_t v) { return static_cast<uint32_t>(v); };
+  run_of(out, x0, n, u(sr + 32768), u(sg + 32768), u(sb + 32768), u(step_toward_zero(sr, er, k)),
+         u(step_toward_zero(sg, eg, k)), u(step_toward_zero(sb, eb, k)));
+}
+
 // Exact (perspective-correct) at the ends of segments of at most kGouraudSegment pixels
 // and at the span's last pixel, linear between; the steps are truncated toward zero, so
 // every value stays between two exact ones and no clamping is needed.
 template <class W>
 void shade_gouraud(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t x1,
                    const W& out) noexcept {
+  if (a.d_shift != kNoDShift && x1 - x0 <= kGouraudSegment) {
+    shade_gouraud_short(a, y, x0, x1 - x0, out);
+    return;
+  }
   GouraudEval g;
   g.init(a, x0, y);
   int32_t cs[3], ce[3];
@@ -596,7 +655,7 @@ void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, in
   if (x1 <= x0) return;
   if (static_cast<int>(f) < 4 && !dither) {  // the four 16-bit formats (kLut565's order)
     const Lut565& l = kLut565[static_cast<int>(f)];
-    const uint16_t v = static_cast<uint16_t>(l.r[c.r] | l.g[c.g] | l.b[c.b]);
+    const uint16_t v = static_cast<uint16_t>(l.r(c.r) | l.g(c.g) | l.b(c.b));
     uint8_t* p = line + 2 * x0;
     uint8_t* const end = line + 2 * x1;
     if ((reinterpret_cast<uintptr_t>(p) & 2u) != 0 && p != end) {  // to a 4-byte boundary
