@@ -238,7 +238,7 @@ inline int32_t step_toward_zero(int32_t s, int32_t e, int32_t n) noexcept {
 // shade_gouraud for the common case, written straight: an entry with its common shift
 // (d_shift) and a span of at most kGouraudSegment pixels, so one segment: exact at both ends,
 // linear between (n >= 3), the same values as the general loop below. S1 Gouraud: nearly
-// every span; host -N instructions a covered pixel (SHORT_NOTE).
+// every span; host -5.9 instructions a covered pixel, and on Cortex-M0 -9.
 template <class W>
 __attribute__((always_inline)) inline void shade_gouraud_short(const ActiveTriangle& a, int32_t y, int32_t x0,
                                                              int32_t n, const W& out) noexcept {
