@@ -493,12 +493,7 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
     d2 = wrap_add(run.dudu, run.dudu);
   }
   const uint32_t b0 = fs.base8[0], b1 = fs.base8[1], b2 = fs.base8[2];
-  // Phong: no specular (u >= u_stop) wherever 2 (N.L)(N.V) - L.V <= 1 - u_stop, which holds
-  // for every N.V when N.L < cl_spec: with N.V < 1 + 5 2^-30 (cos_at's bound for unit
-  // vectors) 2 cl cx / 2^30 rounded is at most 2 cl + 11, and cl_spec keeps 34 ulp of margin.
-  // In [-2^30, 2^30]: an int32 for the per-pixel compare.
-  const int32_t cl_spec =
-      kBlinn ? 0 : static_cast<int32_t>(((int64_t{1} << 30) + lt.lv_q30 - spec.u_stop) / 2 - 17);
+  const int32_t cl_spec = kBlinn ? 0 : fs.cl_spec;  // Phong: no specular below (FastShading)
   for (int32_t x = x0;;) {
     uint32_t c[3] = {b0, b1, b2};  // U8.16
     // N.L <= 0 gives cos <= 0: no rsqrt is needed for the base alone.

@@ -722,8 +722,10 @@ struct RowShader {
     if (a.object != ctx_object) {
       const SceneObject& so = f.scene->objects[a.object];
       const ObjectFrame& of = f.obj[a.object];
+      // Only Phong spans read the fast shading (Gouraud lit its vertices at activation).
+      const bool fast = of.fast_ok && so.shading == Shading::phong;
       ctx = make_span_context(f.tgt.format, f.tgt.dither, f.tgt.affine, &f.vp, so.material,
-                              &f.scene->lighting, of.fast_ok ? &of.fast : nullptr);
+                              &f.scene->lighting, fast ? &of.fast : nullptr);
       ctx_object = a.object;
     }
     shaded += shade_span(ctx, a, y, x0, x1, line);

@@ -29,7 +29,7 @@ constexpr uint16_t kMaxActive = fw::app::kLinesMaxActive;
 // bit-exact while the micro:bit build is short of RAM.
 constexpr size_t kArenaBytes = 64 * 1024;
 #else
-constexpr size_t kArenaBytes = 13376;
+constexpr size_t kArenaBytes = 13384;
 #endif
 alignas(8) uint8_t g_arena[kArenaBytes];
 

@@ -47,6 +47,8 @@ struct FastShading {
   SpecularModel model;
   Vec3<Q2_30> v;            // the infinite viewer direction
   const SpecTable* spec;    // the material's table (required)
+  int32_t cl_spec;          // Phong form, light 0: below this N.L (Q2.30) no N.V gives a
+                            // specular term (the one-light span loop's early out)
 };
 
 // Builds the setup. Returns false (and leaves `out` unusable) if the viewer is local, a light
