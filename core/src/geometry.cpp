@@ -133,7 +133,7 @@ Vec3<Q16_16> eye_position(const ObjectXform& x, MeshPosition p) noexcept {
     const auto& m = x.modelview.m[i];
     const int64_t s = int64_t{m[3].raw} * 4096 +  // translation, Q16 -> Q28
                       dot3_32x16_wide(m[0].raw, m[1].raw, m[2].raw, c[0], c[1], c[2]);
-    r[i] = Q16_16::from_raw(shift_round_sat32(s, 12));
+    r[i] = Q16_16::from_raw(round_shift_sat32<12>(s));
   }
   return {r[0], r[1], r[2]};
 }
@@ -141,7 +141,7 @@ Vec3<Q16_16> eye_position(const ObjectXform& x, MeshPosition p) noexcept {
 Q16_16 eye_depth(const ObjectXform& x, MeshPosition p) noexcept {
   const auto& m = x.modelview.m[2];
   const int64_t s = int64_t{m[3].raw} * 4096 + dot3_32x16_wide(m[0].raw, m[1].raw, m[2].raw, p.x.raw, p.y.raw, p.z.raw);
-  return Q16_16::from_raw(shift_round_sat32(s, 12));
+  return Q16_16::from_raw(round_shift_sat32<12>(s));
 }
 
 Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept {
@@ -150,7 +150,7 @@ Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept {
     Q2_30 r[3];
     for (int i = 0; i < 3; ++i) {
       const int64_t s = dot3_32x16_wide(x.normal_m[i][0], x.normal_m[i][1], x.normal_m[i][2], c[0], c[1], c[2]);
-      r[i] = Q2_30::from_raw(shift_round_sat32(s, 15));
+      r[i] = Q2_30::from_raw(round_shift_sat32<15>(s));
     }
     return {r[0], r[1], r[2]};
   }

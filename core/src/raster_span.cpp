@@ -74,7 +74,7 @@ constexpr Lut565 kLut565[4] = {make_565(true, false), make_565(false, false), ma
 struct Writer565 {
   uint8_t* line;
   const Lut565* lut;
-  void put(int32_t x, uint32_t r, uint32_t g, uint32_t b) const noexcept {
+  __attribute__((always_inline)) void put(int32_t x, uint32_t r, uint32_t g, uint32_t b) const noexcept {
     const uint16_t v = static_cast<uint16_t>(lut->r(r) | lut->g(g) | lut->b(b));
     store16(line + 2 * x, v);
   }
@@ -332,7 +332,9 @@ struct NormalRun {
 // Written out per component (-O2 does not unroll 3-trip loops; this runs once per span).
 inline NormalRun normal_run(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t n) noexcept {
   const Plane* p = a.v.phong.normal;
-  auto at = [&](int c) { return static_cast<int32_t>(plane_at(p[c], a, x0, y)); };  // mod 2^32
+  auto at = [&](int c) __attribute__((always_inline)) {  // mod 2^32; a call a component at -Os
+    return static_cast<int32_t>(plane_at(p[c], a, x0, y));
+  };
   if (n <= 1) return {{at(0), at(1), at(2)}, {0, 0, 0}, 0};
   const uint64_t dd = (uint64_t{a.v.phong.dudu_hi} << 32) | a.v.phong.dudu_lo;
   return {{at(0), at(1), at(2)}, {p[0].dx, p[1].dx, p[2].dx}, static_cast<int64_t>(dd)};
@@ -463,7 +465,7 @@ inline int64_t wrap_dot(const int32_t u[3], const int32_t v[3]) noexcept {
   return wrap_add(wrap_add(smul32_wide(u[0], v[0]), smul32_wide(u[1], v[1])), smul32_wide(u[2], v[2]));
 }
 
-inline int64_t dot_q30(const int32_t u[3], const Vec3<Q2_30>& l) noexcept {
+__attribute__((always_inline)) inline int64_t dot_q30(const int32_t u[3], const Vec3<Q2_30>& l) noexcept {
   const int32_t v[3] = {l.x.raw, l.y.raw, l.z.raw};
   return wrap_dot(u, v);
 }

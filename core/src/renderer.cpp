@@ -415,7 +415,7 @@ Vec3<Q2_30> face_normal(const Vec3<Q16_16> e[3]) noexcept {
 }
 
 int16_t to_q15(Q2_30 v) noexcept {
-  const int32_t r = shift_round_sat32(v.wide(), 15);
+  const int32_t r = round_shift_sat32<15>(v.wide());
   return static_cast<int16_t>(r > 32767 ? 32767 : (r < -32767 ? -32767 : r));
 }
 
