@@ -35,7 +35,7 @@
 // Stack (not in ram_bytes): the deepest path is the span loop, 2.4 KiB measured on the
 // micro:bit (painted stack); the clipper's buffers are in separate, non-inlined frames.
 // S1 (1106 vertices, 2208 triangles, 240 x 240 RGB565, 1 line, 48 active, 640 pending,
-// 64 shading-cache slots, 1 object) measures 15936 bytes, 13728 with compact_cache; tests/unit/raster_ram.cpp
+// 64 shading-cache slots, 1 object) measures 15952 bytes, 13744 with compact_cache; tests/unit/raster_ram.cpp
 // asserts <= 16384 and <= 14336 from the stats. The peak active count on S1 is 42.
 // Nothing grows with the triangle count except through max_pending, which the caller
 // picks: S1 draws 594 triangles, so 640 is one pass (one scan of the triangle list).
