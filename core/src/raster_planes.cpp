@@ -15,7 +15,7 @@ int32_t scale_wrap(int64_t v, int s) noexcept {
   const uint64_t w = static_cast<uint64_t>(v) + shl64(1, s - 1);
   const uint32_t lo = static_cast<uint32_t>(w), hi = static_cast<uint32_t>(w >> 32);
   if (s < 32) return static_cast<int32_t>((lo >> s) | (hi << (32 - s)));
-  return static_cast<int32_t>(hi) >> (s - 32);  // arithmetic: GCC and Clang shift signed values so
+  return static_cast<int32_t>(hi) >> (s - 32);  // GCC and Clang shift signed values arithmetically
 #else
   const uint64_t r = s > 0 ? static_cast<uint64_t>((v + (int64_t{1} << (s - 1))) >> s)
                            : static_cast<uint64_t>(v) << -s;

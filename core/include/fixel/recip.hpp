@@ -24,7 +24,7 @@ inline constexpr RecipSeed kRecipSeed = make_recip_seed();
 // floor(2^31 / d) for d in [2^15, 2^16) with no division: the seed, one Newton step (good to
 // about 2^-17) and a remainder correction of a step or two. tests/unit/recip.cpp checks it
 // against the division for every d.
-constexpr uint32_t recip31_seeded(uint32_t d) noexcept {
+__attribute__((always_inline)) constexpr uint32_t recip31_seeded(uint32_t d) noexcept {
   uint32_t r = detail::kRecipSeed.v[(d >> 7) - 256u];
   const int32_t e = static_cast<int32_t>((1u << 31) - d * r);  // |e| < 2^23
   r = static_cast<uint32_t>(static_cast<int32_t>(r) + ((static_cast<int32_t>(r) * (e >> 8)) >> 23));
@@ -59,7 +59,7 @@ constexpr uint32_t udiv32_by16_seeded(uint32_t n, uint32_t d, uint32_t* rem) noe
 // floor(2^31 / d) for d in [2^15, 2^16), and floor(n / d) with its remainder: the division
 // where the core has a divide instruction, the seeded forms where it is a library call
 // (Cortex-M0, ARM926; target.hpp); the same values either way.
-inline uint32_t recip31(uint32_t d) noexcept {
+__attribute__((always_inline)) inline uint32_t recip31(uint32_t d) noexcept {
 #if FIXEL_NO_DIVIDE
   return recip31_seeded(d);
 #else
