@@ -1,6 +1,6 @@
 // mps2 benchmark harness. Under `-icount shift=0` each SysTick tick is 40
 // instructions (validated by firmware/icount_check). For S1 at 240x240 RGB565
-// it prints, per shading mode (flat, Gouraud, Phong):
+// it prints, per shading mode (flat, Gouraud, Gouraud with RenderTarget::affine, Phong):
 //   FIXEL BENCH mode=<m> ticks=<t> instructions=<t*40> pixels_covered=<n> hash=<fnv>
 // where the timed frame goes to a sink that drops the lines (the transport is
 // not the renderer's cost) and a second, untimed frame goes to a ChecksumSink
@@ -32,9 +32,10 @@ class DropSink final : public fixel::LineSink {
   void end_frame(bool) noexcept override {}
 };
 
-bool bench_mode(fixel::Renderer& r, fixel::Shading mode, const char* name) {
+bool bench_mode(fixel::Renderer& r, fixel::Shading mode, const char* name, bool affine = false) {
   const fixel::Scene& scene = S::scene_with(mode);
-  const auto target = fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither);
+  auto target = fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither);
+  target.affine = affine;
   DropSink drop;
   fixel::RenderStats stats;
   bool wrapped = false;
@@ -103,6 +104,7 @@ int main() {
   if (!renderer.ok()) return 11;
   if (!bench_mode(renderer, fixel::Shading::flat, "flat")) return 12;
   if (!bench_mode(renderer, fixel::Shading::gouraud, "gouraud")) return 13;
+  if (!bench_mode(renderer, fixel::Shading::gouraud, "gouraud-affine", true)) return 16;
   if (!bench_mode(renderer, fixel::Shading::phong, "phong")) return 14;
   if (!bench_lighting()) return 15;
   fw::report_memory();  // the stack the renderer needs on this core (painted high-water mark)

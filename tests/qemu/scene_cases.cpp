@@ -211,16 +211,24 @@ int bench(const Args& a, std::string* why) {
   if (!run_to_exit(a, a.get("machine", "mps2-an385"), {"-icount", "shift=0"}, 0, &out, why)) return 1;
   std::ostringstream summary;
   summary << a.get("label", "") << " S1 240x240:";
-  for (auto mode : {Shading::flat, Shading::gouraud, Shading::phong}) {
-    const std::string name = mode == Shading::flat ? "flat" : mode == Shading::gouraud ? "gouraud" : "phong";
-    const Scene& scene = S::scene_with(mode);
+  struct Case {
+    Shading mode;
+    bool affine;  // RenderTarget::affine (screen-linear Gouraud colours)
+    const char* name;
+  };
+  for (const Case& c : {Case{Shading::flat, false, "flat"}, Case{Shading::gouraud, false, "gouraud"},
+                        Case{Shading::gouraud, true, "gouraud-affine"}, Case{Shading::phong, false, "phong"}}) {
+    const std::string name = c.name;
+    const Scene& scene = S::scene_with(c.mode);
     const auto limits = fw::scene_limits(S::kWidth, S::kHeight, S::kFormat, S::kObjectCount, S::kVertexCount, S::kTriangleCount,
                                          fw::app::kBenchMaxActive);
     std::vector<uint8_t> arena(Renderer::arena_bytes(limits));
     Renderer r(limits, arena.data(), arena.size());
     ChecksumSink sum;
     RenderStats st;
-    if (!r.render(scene, fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither), sum, &st)) {
+    auto target = fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither);
+    target.affine = c.affine;
+    if (!r.render(scene, target, sum, &st)) {
       *why = "host render failed";
       return 1;
     }

@@ -112,7 +112,7 @@ void qemu_section(std::ostream& o, const fs::path& file) {
     if (line.rfind(head, 0) != 0) continue;
     Col c;
     c.label = line.substr(head.size(), line.find(' ', head.size()) - head.size());
-    for (const char* md : {"flat", "gouraud", "phong"}) {
+    for (const char* md : {"flat", "gouraud", "gouraud-affine", "phong"}) {
       const size_t at = line.find(std::string(" ") + md + " ");
       if (at == std::string::npos) continue;
       double frame = 0, per_px = 0, px = 0;
@@ -136,12 +136,13 @@ void qemu_section(std::ostream& o, const fs::path& file) {
   o << "\n### Cortex-M (QEMU `-icount shift=0`, firmware bench harness on mps2-an385 / an386)\n\n"
        "S1 at 240 x 240 RGB565, whole frame: instructions per covered pixel (per frame in brackets);\n"
        "each frame's hash and pixel count equal the host's (tests/qemu, case bench). M0 code\n"
-       "runs on the AN385's Cortex-M3 model: QEMU counts instructions, not cycles.\n\n| mode |";
+       "runs on the AN385's Cortex-M3 model: QEMU counts instructions, not cycles. gouraud-affine\n"
+       "is the Gouraud frame with RenderTarget::affine (screen-linear colours, no reciprocal per span).\n\n| mode |";
   for (const auto& c : cols) o << " " << c.label << " |";
   o << "\n| --- |";
   for (size_t i = 0; i < cols.size(); ++i) o << " ---: |";
   o << "\n";
-  for (const char* md : {"flat", "gouraud", "phong"}) {
+  for (const char* md : {"flat", "gouraud", "gouraud-affine", "phong"}) {
     o << "| " << md << " |";
     for (const auto& c : cols) {
       const auto it = c.mode.find(md);
