@@ -137,7 +137,8 @@ void qemu_section(std::ostream& o, const fs::path& file) {
        "S1 at 240 x 240 RGB565, whole frame: instructions per covered pixel (per frame in brackets);\n"
        "each frame's hash and pixel count equal the host's (tests/qemu, case bench). M0 code\n"
        "runs on the AN385's Cortex-M3 model: QEMU counts instructions, not cycles. gouraud-affine\n"
-       "is the Gouraud frame with RenderTarget::affine (screen-linear colours, no reciprocal per span).\n\n| mode |";
+       "is the Gouraud frame with RenderTarget::affine (screen-linear colours: the same span loop, with\n"
+       "a denominator that is constant over each triangle).\n\n| mode |";
   for (const auto& c : cols) o << " " << c.label << " |";
   o << "\n| --- |";
   for (size_t i = 0; i < cols.size(); ++i) o << " ---: |";
