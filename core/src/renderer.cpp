@@ -687,10 +687,23 @@ __attribute__((always_inline)) inline void insert_by_start(Frame& f, int m, uint
 // the whole list each row, S1 Gouraud spent 8 instructions a covered pixel here.) The order
 // among equal starts does not matter: such spans overlap, and a cluster's winners depend
 // on depth and submission order only.
+// A new entry's place is found by binary search (it may belong far from the end: every
+// activation is appended), then the entries after it move up by one.
 void sort_row(Frame& f) noexcept {
   for (int i = f.n_sorted; i < f.n_act; ++i) {
     const uint8_t s = f.xorder[i];
-    insert_by_start(f, i, s, f.bounds[s].lo);
+    const uint16_t lo = f.bounds[s].lo;
+    int a = 0, b = i;  // the first entry with a later start is in [a, b]
+    while (a < b) {
+      const int m = (a + b) >> 1;
+      if (f.bounds[f.xorder[m]].lo > lo) {
+        b = m;
+      } else {
+        a = m + 1;
+      }
+    }
+    for (int j = i; j > a; --j) f.xorder[j] = f.xorder[j - 1];
+    f.xorder[a] = s;
   }
   f.n_sorted = f.n_act;
 }
