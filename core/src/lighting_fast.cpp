@@ -48,19 +48,19 @@ bool make_fast_shading(const Material& m, const LightingEnv& env, FastShading& o
                         Q2_30::from_raw(saturate<int32_t>((f.l.y.wide() + out.v.y.wide()) / 2)),
                         Q2_30::from_raw(saturate<int32_t>((f.l.z.wide() + out.v.z.wide()) / 2))};
     f.h = normalize(h);
-    // Light 0: no specular (u >= u_stop) wherever 2 (N.L)(N.V) - L.V <= 1 - u_stop, which holds for
-    // every N.V when N.L < cl_spec: with N.V < 1 + 5 2^-30 (the span loop's cosine bound for
-    // unit vectors) 2 cl cx / 2^30 rounded is at most 2 cl + 11, and cl_spec keeps 34 ulp of
-    // margin. In [-2^30, 2^30]: an int32 for the per-pixel compare. (Computed here once, not
-    // per span: S1 Phong on Cortex-M0 -4 instructions a pixel.)
-    if (i == 0)
-      out.cl_spec = static_cast<int32_t>(((int64_t{1} << 30) + f.lv_q30 - m.spec->cursor().u_stop) / 2 - 17);
     const Q16_16 ip[3] = {lt.intensity.r, lt.intensity.g, lt.intensity.b};
     for (int c = 0; c < 3; ++c) {
       ok = product_q12(ip[c], kd[c], f.kd[c]) && ok;
       ok = product_q12(ip[c], ks[c], f.ks[c]) && ok;
     }
   }
+  // Light 0: no specular (u >= u_stop) wherever 2 (N.L)(N.V) - L.V <= 1 - u_stop, which holds
+  // for every N.V when N.L < cl_spec: with N.V < 1 + 5 2^-30 (the span loop's cosine bound for
+  // unit vectors) 2 cl cx / 2^30 rounded is at most 2 cl + 11, and cl_spec keeps 34 ulp of
+  // margin. In [-2^30, 2^30]: an int32 for the per-pixel compare. (Computed here once, not
+  // per span: S1 Phong on Cortex-M0 -4 instructions a pixel.)
+  if (count > 0)
+    out.cl_spec = static_cast<int32_t>(((int64_t{1} << 30) + out.light[0].lv_q30 - m.spec->cursor().u_stop) / 2 - 17);
   return ok;
 }
 

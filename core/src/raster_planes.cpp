@@ -13,9 +13,8 @@ int32_t scale_wrap(int64_t v, int s) noexcept {
   // call __aeabi_llsl and __aeabi_lasr for the 64-bit shifts (twelve a triangle). Same value.
   if (s <= 0) return -s < 32 ? static_cast<int32_t>(static_cast<uint32_t>(v) << -s) : 0;
   const uint64_t w = static_cast<uint64_t>(v) + shl64(1, s - 1);
-  const uint32_t lo = static_cast<uint32_t>(w), hi = static_cast<uint32_t>(w >> 32);
-  if (s < 32) return static_cast<int32_t>((lo >> s) | (hi << (32 - s)));
-  return static_cast<int32_t>(hi) >> (s - 32);  // GCC and Clang shift signed values arithmetically
+  if (s < 32) return static_cast<int32_t>(low32_shr(w, s));
+  return static_cast<int32_t>(static_cast<uint32_t>(w >> 32)) >> (s - 32);  // arithmetic (GCC, Clang)
 #else
   const uint64_t r = s > 0 ? static_cast<uint64_t>((v + (int64_t{1} << (s - 1))) >> s)
                            : static_cast<uint64_t>(v) << -s;

@@ -235,6 +235,9 @@ inline int32_t step_toward_zero(int32_t s, int32_t e, int32_t n) noexcept {
   return diff < 0 ? -q : q;
 }
 
+// A channel in 8.16 rounded to its 8 bits (+ 0.5).
+inline uint32_t round8(int32_t v) noexcept { return static_cast<uint32_t>(v + 32768) >> 16; }
+
 // shade_gouraud for the common case, written straight: an entry with its common shift
 // (d_shift) and a span of at most kGouraudSegment pixels, so one segment: exact at both ends,
 // linear between (n >= 3), the same values as the general loop below. S1 Gouraud: nearly
@@ -251,11 +254,10 @@ __attribute__((always_inline)) inline void shade_gouraud_short(const ActiveTrian
     return static_cast<int32_t>(den) > 0 ? GouraudEval::recip_shifted(den, gs) : 0u;
   };
   auto ch = [gs](uint32_t num, uint32_t r) { return GouraudEval::channel<false>(num, gs, 0, r); };
-  auto rnd = [](int32_t v) { return static_cast<uint32_t>(v + 32768) >> 16; };  // + 0.5: 8 bits
   const uint32_t r0 = rcp(nd);
   const int32_t sr = ch(nr, r0), sg = ch(ng, r0), sb = ch(nb, r0);
   if (n == 1) {
-    out.put(x0, rnd(sr), rnd(sg), rnd(sb));
+    out.put(x0, round8(sr), round8(sg), round8(sb));
     return;
   }
   const uint32_t m = static_cast<uint32_t>(n - 1);  // the last pixel
@@ -264,8 +266,8 @@ __attribute__((always_inline)) inline void shade_gouraud_short(const ActiveTrian
   const int32_t eg = ch(ng + static_cast<uint32_t>(p[1].dx) * m, r1);
   const int32_t eb = ch(nb + static_cast<uint32_t>(p[2].dx) * m, r1);
   if (n == 2) {
-    out.put(x0, rnd(sr), rnd(sg), rnd(sb));
-    out.put(x0 + 1, rnd(er), rnd(eg), rnd(eb));
+    out.put(x0, round8(sr), round8(sg), round8(sb));
+    out.put(x0 + 1, round8(er), round8(eg), round8(eb));
     return;
   }
   const int32_t k = n - 1;
@@ -288,10 +290,7 @@ void shade_gouraud(const ActiveTriangle& a, int32_t y, int32_t x0, int32_t x1,
   g.init(a, x0, y);
   int32_t cs[3], ce[3];
   g.at(0, cs);
-  auto put8 = [&out](int32_t x, const int32_t c[3]) {  // + 0.5, then the 8 bits
-    auto r = [](int32_t v) { return static_cast<uint32_t>(v + 32768) >> 16; };
-    out.put(x, r(c[0]), r(c[1]), r(c[2]));
-  };
+  auto put8 = [&out](int32_t x, const int32_t c[3]) { out.put(x, round8(c[0]), round8(c[1]), round8(c[2])); };
   if (x1 - x0 <= 2) {  // a third of S1's spans (5.2 pixels on average): each pixel exact, no steps
     put8(x0, cs);
     if (x1 - x0 == 2) {
@@ -380,17 +379,6 @@ inline uint32_t rsqrt_mant1(uint32_t u) noexcept {
   return static_cast<uint32_t>((umul_wide_inl(y, z) + (uint64_t{1} << 31)) >> 32);  // y z / 2
 }
 
-// The low 32 bits of v >> s for s in [2, 30]. 32-bit targets use the halves: there a 64-bit
-// shift by a variable is a library call (Cortex-M0) or a branchy sequence; the same value.
-__attribute__((always_inline)) inline uint32_t low32_shr(int64_t v, int s) noexcept {
-#if FIXEL_64BIT
-  return static_cast<uint32_t>(static_cast<uint64_t>(v) >> s);
-#else
-  const uint64_t w = static_cast<uint64_t>(v);
-  return (static_cast<uint32_t>(w) >> s) | (static_cast<uint32_t>(w >> 32) << (32 - s));
-#endif
-}
-
 // clz(v) & ~1 for v != 0: the even shift that puts v in [2^30, 2^32). Cortex-M0 has no CLZ
 // (__builtin_clz is a library call there): four halving steps instead, the same value.
 __attribute__((always_inline)) inline int even_clz(uint32_t v) noexcept {
@@ -449,7 +437,7 @@ __attribute__((always_inline)) inline CosScale cos_scale(int64_t len2_q60) noexc
 // dot / |u| in Q2.30 (rounded half up) for a dot (Q60) of u with a unit Q2.30 vector. A dot
 // outside |u| |l| (a degenerate entry) gives some value modulo 2^32, without UB.
 __attribute__((always_inline)) inline int32_t cos_at(int64_t dot_q60, CosScale s) noexcept {
-  const int32_t d = static_cast<int32_t>(low32_shr(dot_q60, s.shift));
+  const int32_t d = static_cast<int32_t>(low32_shr(static_cast<uint64_t>(dot_q60), s.shift));
   return static_cast<int32_t>((smul32_wide(d, s.mant) + (int64_t{1} << 28)) >> 29);
 }
 

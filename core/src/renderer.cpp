@@ -115,15 +115,12 @@ struct Frame {
 
 constexpr uint8_t kFreeSlot = 0xFF;
 
-// Sets the slot's SpanBounds from its walks: active_span over the screen's width, clamped
-// instead of tested (branch-free; through active_span S1 Gouraud took 2.4 instructions a
-// pixel more), so the bounds are empty exactly when active_span's are.
+// Sets the slot's SpanBounds from its walks: active_span's bounds over the screen's width,
+// stored without active_span's test (through it S1 Gouraud took 2.4 instructions a pixel
+// more), so the bounds are empty exactly when active_span's are.
 __attribute__((always_inline)) inline void set_bounds(Frame& f, uint8_t slot) noexcept {
   int32_t lo = 0, hi = 0;
-  row_bounds(f.act[slot], &lo, &hi);
-  const int32_t w = f.vp.width;
-  lo = lo < 0 ? 0 : (lo > w ? w : lo);
-  hi = hi < 0 ? 0 : (hi > w ? w : hi);
+  clamped_row_bounds(f.act[slot], 0, f.vp.width, &lo, &hi);
   f.bounds[slot] = {static_cast<uint16_t>(lo), static_cast<uint16_t>(hi)};
 }
 
@@ -672,14 +669,21 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
 // ---- per row -------------------------------------------------------------------------------
 
 // Inserts the slot at xorder[m] into the sorted xorder[0 .. m) by span start
-// (SpanBounds::lo), after the entries with the same start.
+// (SpanBounds::lo), after the entries with the same start: its place by binary search (a new
+// entry may belong far from the end: every activation is appended), then the entries after
+// it move up by one.
 __attribute__((always_inline)) inline void insert_by_start(Frame& f, int m, uint8_t slot, int32_t lo) noexcept {
-  int j = m;
-  while (j > 0 && f.bounds[f.xorder[j - 1]].lo > lo) {
-    f.xorder[j] = f.xorder[j - 1];
-    --j;
+  int a = 0, b = m;  // the first entry with a later start is in [a, b]
+  while (a < b) {
+    const int mid = (a + b) >> 1;
+    if (f.bounds[f.xorder[mid]].lo > lo) {
+      b = mid;
+    } else {
+      a = mid + 1;
+    }
   }
-  f.xorder[j] = slot;
+  for (int j = m; j > a; --j) f.xorder[j] = f.xorder[j - 1];
+  f.xorder[a] = slot;
 }
 
 // The x order by span start for this row: advance_row kept xorder[0 .. n_sorted) sorted as it
@@ -687,23 +691,10 @@ __attribute__((always_inline)) inline void insert_by_start(Frame& f, int m, uint
 // the whole list each row, S1 Gouraud spent 8 instructions a covered pixel here.) The order
 // among equal starts does not matter: such spans overlap, and a cluster's winners depend
 // on depth and submission order only.
-// A new entry's place is found by binary search (it may belong far from the end: every
-// activation is appended), then the entries after it move up by one.
 void sort_row(Frame& f) noexcept {
   for (int i = f.n_sorted; i < f.n_act; ++i) {
     const uint8_t s = f.xorder[i];
-    const uint16_t lo = f.bounds[s].lo;
-    int a = 0, b = i;  // the first entry with a later start is in [a, b]
-    while (a < b) {
-      const int m = (a + b) >> 1;
-      if (f.bounds[f.xorder[m]].lo > lo) {
-        b = m;
-      } else {
-        a = m + 1;
-      }
-    }
-    for (int j = i; j > a; --j) f.xorder[j] = f.xorder[j - 1];
-    f.xorder[a] = s;
+    insert_by_start(f, i, s, f.bounds[s].lo);
   }
   f.n_sorted = f.n_act;
 }

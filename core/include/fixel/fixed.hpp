@@ -132,6 +132,16 @@ constexpr uint64_t shr64(uint64_t v, int s) noexcept {
   return hi >> (s - 32);
 }
 
+// The low 32 bits of v >> s for s in [1, 31]: on 32-bit targets from the halves, where a 64-bit
+// shift by a variable is a library call (Cortex-M0) or a branchy sequence; the same value.
+__attribute__((always_inline)) constexpr uint32_t low32_shr(uint64_t v, int s) noexcept {
+#if FIXEL_64BIT
+  return static_cast<uint32_t>(v >> s);
+#else
+  return (static_cast<uint32_t>(v) >> s) | (static_cast<uint32_t>(v >> 32) << (32 - s));
+#endif
+}
+
 // ---- saturation and rounding shifts ---------------------------------------------------------
 
 template <typename S>

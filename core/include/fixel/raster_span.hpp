@@ -42,13 +42,21 @@ constexpr uint8_t to_8bit(uint32_t c15) noexcept {
 uint32_t span_rsqrt_mant(uint32_t u) noexcept;
 int32_t span_cos_q30(int64_t dot_q60, int64_t len2_q60) noexcept;
 
+// The triangle's row bounds on its current row, both clamped into [xmin, xmax] (branch-free):
+// the covered pixels within [xmin, xmax) are [*lo, *hi), none when *lo >= *hi.
+__attribute__((always_inline)) inline void clamped_row_bounds(const ActiveTriangle& a, int32_t xmin, int32_t xmax,
+                                                              int32_t* lo, int32_t* hi) noexcept {
+  int32_t l = 0, h = 0;
+  row_bounds(a, &l, &h);
+  *lo = l < xmin ? xmin : (l > xmax ? xmax : l);
+  *hi = h < xmin ? xmin : (h > xmax ? xmax : h);
+}
+
 // Covered pixels [*x0, *x1) of the triangle on its current row, within [xmin, xmax).
 __attribute__((always_inline)) inline bool active_span(const ActiveTriangle& a, int32_t xmin, int32_t xmax, int32_t* x0,
                         int32_t* x1) noexcept {
   int32_t lo = 0, hi = 0;
-  row_bounds(a, &lo, &hi);
-  if (lo < xmin) lo = xmin;
-  if (hi > xmax) hi = xmax;
+  clamped_row_bounds(a, xmin, xmax, &lo, &hi);
   if (lo >= hi) return false;
   *x0 = lo;
   *x1 = hi;
