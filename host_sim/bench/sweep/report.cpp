@@ -97,6 +97,9 @@ void sweep_tables(std::ostream& o, const json& ir, const json& ns, const std::st
 // run-benchmarks.sh collects them into qemu-icount.txt:
 //   PASS bench: <label> S1 240x240: flat <n> instr/frame = <x> instr/covered px (<px> px, ...); ...
 //   ... lighting <y> instr/evaluation (fixel::shade)
+// The bench harness's frames, in its order (firmware/bench/bench.cpp).
+constexpr const char* kQemuModes[] = {"flat", "gouraud", "gouraud-affine", "phong"};
+
 void qemu_section(std::ostream& o, const fs::path& file) {
   std::ifstream q(file);
   struct Col {
@@ -112,7 +115,7 @@ void qemu_section(std::ostream& o, const fs::path& file) {
     if (line.rfind(head, 0) != 0) continue;
     Col c;
     c.label = line.substr(head.size(), line.find(' ', head.size()) - head.size());
-    for (const char* md : {"flat", "gouraud", "gouraud-affine", "phong"}) {
+    for (const char* md : kQemuModes) {
       const size_t at = line.find(std::string(" ") + md + " ");
       if (at == std::string::npos) continue;
       double frame = 0, per_px = 0, px = 0;
@@ -143,7 +146,7 @@ void qemu_section(std::ostream& o, const fs::path& file) {
   o << "\n| --- |";
   for (size_t i = 0; i < cols.size(); ++i) o << " ---: |";
   o << "\n";
-  for (const char* md : {"flat", "gouraud", "gouraud-affine", "phong"}) {
+  for (const char* md : kQemuModes) {
     o << "| " << md << " |";
     for (const auto& c : cols) {
       const auto it = c.mode.find(md);
