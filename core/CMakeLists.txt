@@ -1,6 +1,17 @@
 # fixel::core, the portable renderer. Freestanding C++17: no exceptions, no
 # RTTI, no heap, no stdio, no libm. The same sources build for the host and
 # for every ARM target; see core/README.md for what each header owns.
+#
+# This directory also builds on its own (add_subdirectory(<fixel>/core) from a
+# firmware project), so it defines what it needs when the top level did not.
+cmake_minimum_required(VERSION 3.16)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  project(fixel_core VERSION 0.1.0 LANGUAGES CXX)
+endif()
+if(NOT DEFINED FIXEL_CORE_FLAGS)
+  set(FIXEL_CORE_FLAGS -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow
+      -fno-exceptions -fno-rtti -fno-threadsafe-statics)
+endif()
 file(GLOB_RECURSE FIXEL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB_RECURSE FIXEL_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*.hpp)
 
@@ -16,8 +27,10 @@ if(CMAKE_CROSSCOMPILING)
   # The build itself fails if the ARM archive needs float, libm or the heap.
   add_custom_command(TARGET fixel_core POST_BUILD
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DFILE=$<TARGET_FILE:fixel_core>
-            -P ${PROJECT_SOURCE_DIR}/cmake/check-no-float.cmake
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/../cmake/check-no-float.cmake
     COMMENT "Checking fixel_core (${FIXEL_ARM_CPU}) for float/libm/heap symbols"
     VERBATIM)
-  fixel_feature("core no-float check" ON "post-build on ${FIXEL_ARM_CPU}")
+  if(COMMAND fixel_feature)
+    fixel_feature("core no-float check" ON "post-build on ${FIXEL_ARM_CPU}")
+  endif()
 endif()
