@@ -1,0 +1,45 @@
+# RP2040 test (label rp2040): the Pico example (examples/pico) built against the Pico SDK,
+# run under the rp2040js emulator, its SPI bytes replayed into fixel's ST7789 simulator
+# and compared with the host render (run-test.sh says how). Not run (exit 77, CTest
+# SKIP_RETURN_CODE) where the SDK, the boot ROM, the ARM compiler, node or npm is missing.
+#
+# PICO_SDK_PATH and FIXEL_RP2040_BOOTROM: cache variables, else the environment variables
+# of the same names, else the fixtures beside the repository (../shared/...) if they exist.
+foreach(_v PICO_SDK_PATH FIXEL_RP2040_BOOTROM)
+  if(NOT ${_v} AND DEFINED ENV{${_v}})
+    set(${_v} "$ENV{${_v}}")
+  endif()
+endforeach()
+set(_shared ${PROJECT_SOURCE_DIR}/../shared)
+if(NOT PICO_SDK_PATH AND EXISTS ${_shared}/pico-sdk/pico_sdk_init.cmake)
+  get_filename_component(PICO_SDK_PATH ${_shared}/pico-sdk REALPATH)
+endif()
+if(NOT FIXEL_RP2040_BOOTROM AND EXISTS ${_shared}/rp2040/bootrom-b1.bin)
+  get_filename_component(FIXEL_RP2040_BOOTROM ${_shared}/rp2040/bootrom-b1.bin REALPATH)
+endif()
+set(PICO_SDK_PATH "${PICO_SDK_PATH}" CACHE PATH "Raspberry Pi Pico SDK for the rp2040 test")
+set(FIXEL_RP2040_BOOTROM "${FIXEL_RP2040_BOOTROM}" CACHE FILEPATH "RP2040 B1 boot ROM image (16 KiB)")
+set(FIXEL_RP2040_FRAMES 3 CACHE STRING "frames the rp2040 test renders under the emulator")
+
+# The host side: the same baked scene as the example, rendered by the host's core.
+include(${PROJECT_SOURCE_DIR}/firmware/scenegen/tool.cmake)
+set(_json ${PROJECT_SOURCE_DIR}/examples/pico/scene/pico-torus.json)
+set(_gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(OUTPUT ${_gen}/scene_pico.hpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen}
+  COMMAND fixel-scenegen --scene ${_json} --name pico_scene --out ${_gen}/scene_pico.hpp
+  DEPENDS fixel-scenegen ${_json}
+  COMMENT "fixel-scenegen pico-torus.json -> scene_pico.hpp (host check)"
+  VERBATIM)
+add_executable(rp2040_check rp2040_check.cpp ${_gen}/scene_pico.hpp)
+target_compile_options(rp2040_check PRIVATE ${FIXEL_HOST_FLAGS})
+target_include_directories(rp2040_check PRIVATE ${_gen} ${PROJECT_SOURCE_DIR}/examples/pico/src
+                           ${PROJECT_SOURCE_DIR}/firmware/common)
+target_link_libraries(rp2040_check PRIVATE fixel::core fixel::fixel_devsim)
+
+add_test(NAME rp2040.pico_spin_st7789
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
+                 "${PICO_SDK_PATH}" "${FIXEL_RP2040_BOOTROM}" $<TARGET_FILE:fixel-scenegen>
+                 $<TARGET_FILE:rp2040_check> ${FIXEL_RP2040_FRAMES} "${CMAKE_GENERATOR}")
+# The first run compiles the SDK (about 1.5 min on 2 cores); later runs only emulate.
+set_tests_properties(rp2040.pico_spin_st7789 PROPERTIES LABELS rp2040 TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -1,0 +1,193 @@
+// Runs the Pico example (examples/pico) under rp2040js: RP2040 core 0, SPI0, DMA, timer,
+// UART0 emulated; the ST7789 is not emulated here. Every byte SPI0 shifts out is logged
+// with the D/C pin's level at that moment, the reset pin's edges and the frame pin's
+// falling edges, for tests/rp2040/rp2040_check.cpp to replay into fixel's ST7789
+// simulator. SPI0 is timed like the wire: a byte takes 8 bit times at the clock the
+// firmware configured (rp2040js's clk_peri and divisors), so the DMA and the FIFO see the
+// link's real back-pressure.
+//
+//   node run.mjs --bootrom bootrom-b1.bin --image fixel_pico_spin.bin --log spi.log \
+//                --uart uart.txt --frames 3
+//
+// Log records: kind u8, t_us u32 LE, n u32 LE, n bytes. Kinds: 0 bytes with D/C low,
+// 1 bytes with D/C high, 2 reset asserted, 3 reset released, 4 frame end.
+// uart.txt gets every line the firmware printed on UART0 (its per-frame stats).
+// Prints "FIXEL RP2040 frame k cycles=..." per frame (rp2040.core.cycles from the frame
+// pin's rise to its fall) and a summary. Exit: 0 done, 1 the firmware failed or ran past
+// its cycle budget, 2 bad arguments or files.
+import { readFileSync, writeFileSync } from 'node:fs';
+import { ConsoleLogger, GPIOPinState, LogLevel, RP2040 } from 'rp2040js';
+
+function fail(code, msg) {
+  console.error(`run.mjs: ${msg}`);
+  process.exit(code);
+}
+
+function parseArgs(argv) {
+  const a = { frames: 3, maxCycles: 2e9 };
+  for (let i = 0; i < argv.length; i += 2) {
+    const k = argv[i], v = argv[i + 1];
+    if (v === undefined) fail(2, `${k}: missing value`);
+    if (k === '--bootrom') a.bootrom = v;
+    else if (k === '--image') a.image = v;
+    else if (k === '--log') a.log = v;
+    else if (k === '--uart') a.uart = v;
+    else if (k === '--frames') a.frames = Number(v);
+    else if (k === '--max-cycles') a.maxCycles = Number(v);
+    else fail(2, `unknown option ${k}`);
+  }
+  for (const k of ['bootrom', 'image', 'log', 'uart']) if (!a[k]) fail(2, `--${k} is required`);
+  if (!Number.isInteger(a.frames) || a.frames < 1) fail(2, '--frames: a positive integer');
+  return a;
+}
+
+function readFile(path, what) {
+  try {
+    return readFileSync(path);
+  } catch (e) {
+    fail(2, `${what} ${path}: ${e.message}`);
+  }
+}
+
+const args = parseArgs(process.argv.slice(2));
+const rom = readFile(args.bootrom, '--bootrom');
+if (rom.length !== 16384) fail(2, `--bootrom ${args.bootrom}: ${rom.length} bytes, expected 16384`);
+const image = readFile(args.image, '--image');
+
+const mcu = new RP2040();
+mcu.logger = new ConsoleLogger(LogLevel.Error); // not the core's note on every SEV
+mcu.loadBootrom(new Uint32Array(rom.buffer, rom.byteOffset, rom.length / 4));
+mcu.flash.set(image, 0);
+mcu.core.PC = 0x10000000;
+const { clock, core } = mcu;
+
+// The log, as a list of chunks; a byte run is closed when D/C changes or the link idles.
+const chunks = [];
+let run = null; // { dc, t_us, bytes: [] }
+let lastByteEndNs = -1;
+const nowUs = () => Math.floor(clock.nanos / 1000);
+function closeRun() {
+  if (!run) return;
+  const head = Buffer.alloc(9);
+  head.writeUInt8(run.dc, 0);
+  head.writeUInt32LE(run.t_us, 1);
+  head.writeUInt32LE(run.bytes.length, 5);
+  chunks.push(head, Buffer.from(run.bytes));
+  run = null;
+}
+function event(kind) {
+  closeRun();
+  const head = Buffer.alloc(9);
+  head.writeUInt8(kind, 0);
+  head.writeUInt32LE(nowUs(), 1);
+  chunks.push(head);
+}
+
+// Pins come from the firmware's first UART line (examples/pico/src/board.hpp).
+let pins = null;
+let uartLine = '';
+let failure = null;
+const framesDone = [];
+const statsLines = [];
+const uartLines = [];
+let frameStart = null;
+let spiBytes = 0, frameSpiStart = 0;
+
+function onPins(line) {
+  const m = {};
+  for (const [, k, v] of line.matchAll(/(\w+)=(\d+)/g)) m[k] = Number(v);
+  for (const k of ['dc', 'reset', 'frame']) if (m[k] === undefined) failure = `pins line without ${k}: ${line}`;
+  pins = m;
+  mcu.gpio[m.reset].addListener((state) => event(state === GPIOPinState.Low ? 2 : 3));
+  mcu.gpio[m.frame].addListener((state, old) => {
+    if (state === GPIOPinState.High && old !== GPIOPinState.High) {
+      frameStart = core.cycles;
+      frameSpiStart = spiBytes;
+    } else if (state === GPIOPinState.Low && frameStart !== null) {
+      event(4);
+      const k = framesDone.length;
+      framesDone.push({ cycles: core.cycles - frameStart, spiBytes: spiBytes - frameSpiStart });
+      frameStart = null;
+      console.log(`FIXEL RP2040 frame ${k} cycles=${framesDone[k].cycles} spi_bytes=${framesDone[k].spiBytes}`);
+    }
+  });
+}
+
+mcu.uart[0].onByte = (b) => {
+  if (b !== 10) {
+    if (b !== 13) uartLine += String.fromCharCode(b);
+    return;
+  }
+  const line = uartLine;
+  uartLine = '';
+  console.log(`uart: ${line}`);
+  uartLines.push(line);
+  if (line.startsWith('FIXEL PICO pins ')) onPins(line);
+  else if (line.startsWith('FIXEL PICO frame=')) statsLines.push(line);
+  else if (line.startsWith('FIXEL PICO halt')) failure = `firmware halted: ${line}`;
+};
+
+mcu.spi[0].onTransmit = (value) => {
+  if (!pins) {
+    failure = 'SPI0 sent a byte before the firmware reported its pins';
+    return;
+  }
+  const hz = mcu.spi[0].clockFrequency;
+  if (!(hz > 0)) {
+    failure = 'SPI0 sent a byte with no clock configured';
+    return;
+  }
+  const dc = mcu.gpio[pins.dc].outputValue ? 1 : 0;
+  const startNs = clock.nanos;
+  if (!run || run.dc !== dc || startNs - lastByteEndNs > 1000) {
+    closeRun();
+    run = { dc, t_us: nowUs(), bytes: [] };
+  }
+  run.bytes.push(value & 0xff);
+  spiBytes++;
+  const byteNs = 8e9 / hz;
+  lastByteEndNs = startNs + byteNs;
+  spiAlarm.schedule(byteNs);
+};
+const spiAlarm = clock.createAlarm(() => mcu.spi[0].completeTransmit(0));
+
+// The run loop: one instruction at a time, the clock advanced by its cycles at clk_sys
+// (which follows the firmware's PLL set-up); WFE/WFI skip to the next timer/SPI event.
+const t0 = Date.now();
+while (!failure) {
+  if (framesDone.length >= args.frames && statsLines.length >= args.frames) break;
+  if (core.cycles > args.maxCycles) {
+    failure = `no ${args.frames} frames within ${args.maxCycles} cycles (${framesDone.length} done)`;
+    break;
+  }
+  if (core.waiting) {
+    const dt = clock.nanosToNextAlarm;
+    if (dt <= 0) {
+      failure = `core waits for an event that is never scheduled (PC 0x${core.PC.toString(16)})`;
+      break;
+    }
+    clock.tick(dt);
+  } else {
+    const cycles = core.executeInstruction();
+    clock.tick((cycles * 1e9) / mcu.clkSys);
+  }
+}
+closeRun();
+writeFileSync(args.log, Buffer.concat(chunks));
+writeFileSync(args.uart, uartLines.map((l) => `${l}\n`).join(''));
+const wallS = (Date.now() - t0) / 1000;
+if (failure) fail(1, failure);
+
+// Summary: the frames' cycles at clk_sys, against what the SPI link alone allows.
+const spiHz = mcu.spi[0].clockFrequency;
+const cyc = framesDone.slice(0, args.frames).map((f) => f.cycles);
+const mean = cyc.reduce((s, c) => s + c, 0) / cyc.length;
+const linkFps = spiHz / (240 * 240 * 16);
+const bytes = framesDone[0].spiBytes;
+console.log(`FIXEL RP2040 clk_sys=${mcu.clkSys} spi=${spiHz} frames=${cyc.length} ` +
+  `cycles_mean=${Math.round(mean)} cycles_min=${Math.min(...cyc)} cycles_max=${Math.max(...cyc)}`);
+console.log(`FIXEL RP2040 fps=${(mcu.clkSys / mean).toFixed(2)} at ${mcu.clkSys / 1e6} MHz ` +
+  `(frame ${(mean / mcu.clkSys * 1e3).toFixed(2)} ms); SPI link limit ${linkFps.toFixed(2)} fps ` +
+  `(240x240x16 bits at ${spiHz / 1e6} MHz, ${(240 * 240 * 16 / spiHz * 1e3).toFixed(2)} ms); ` +
+  `link busy ${((bytes * 8 / spiHz) / (mean / mcu.clkSys) * 100).toFixed(1)} % of the frame`);
+console.log(`FIXEL RP2040 emulated ${core.cycles} cycles in ${wallS.toFixed(1)} s`);
