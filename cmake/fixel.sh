@@ -11,9 +11,13 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 install_missing() {
-  local pkgs missing=() p
+  local pkgs missing=() p cmd
   mapfile -t pkgs < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' -e '/^$/d' cmake/debian-packages.txt)
   for p in "${pkgs[@]}"; do
+    # "package:command" = the package, unless the command already exists (from elsewhere).
+    cmd=""
+    [[ $p == *:* ]] && { cmd=${p#*:}; p=${p%%:*}; }
+    [ -n "$cmd" ] && command -v "$cmd" >/dev/null && continue
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   ((${#missing[@]})) || return 0
