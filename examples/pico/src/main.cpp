@@ -28,7 +28,7 @@ void setup_clocks() {
   clock_configure(clk_peri, 0, CLOCKS_CLK_PERI_CTRL_AUXSRC_VALUE_CLKSRC_PLL_USB, board::kPeriHz, board::kPeriHz);
 }
 
-alignas(8) uint8_t g_arena[48 * 1024];
+alignas(8) uint8_t g_arena[32 * 1024];  // the baked torus needs 15,520 (printed at start-up)
 fixel_pico::PicoSpiBus g_bus;
 
 [[noreturn]] void halt(const char* why) {
