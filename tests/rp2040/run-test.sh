@@ -25,10 +25,15 @@ command -v node >/dev/null || not_run "node not found"
 command -v npm >/dev/null || not_run "npm not found"
 
 # 1. The firmware.
-if [ ! -f "$work/pico/CMakeCache.txt" ]; then
+# Configured again only when the SDK, the tool or the generator changed.
+mkdir -p "$work"
+config="$sdk|$scenegen|$generator"
+if [ ! -f "$work/pico/CMakeCache.txt" ] || [ "$(cat "$work/pico-config.txt" 2>/dev/null)" != "$config" ]; then
+  rm -rf "$work/pico"
   cmake -S "$src/examples/pico" -B "$work/pico" -G "$generator" -DPICO_SDK_PATH="$sdk" \
     -DPICO_NO_PICOTOOL=1 -DFIXEL_SCENEGEN="$scenegen" -DCMAKE_BUILD_TYPE=Release >"$work/pico-configure.log" 2>&1 ||
     { cat "$work/pico-configure.log"; echo "rp2040: configuring examples/pico failed"; exit 1; }
+  echo "$config" >"$work/pico-config.txt"
 fi
 cmake --build "$work/pico" --parallel 2 >"$work/pico-build.log" 2>&1 ||
   { tail -n 40 "$work/pico-build.log"; echo "rp2040: building examples/pico failed"; exit 1; }
@@ -45,5 +50,5 @@ fi
 
 # 3. The emulated run; 4. the comparison.
 node "$work/emu/run.mjs" --bootrom "$bootrom" --image "$work/pico/fixel_pico_spin.bin" \
-  --log "$work/spi.log" --uart "$work/uart.txt" --frames "$frames"
+  --log "$work/spi.log" --uart "$work/uart.txt" --frames "$frames" --max-cycles $((frames * 50000000))
 "$check" --log "$work/spi.log" --uart "$work/uart.txt" --frames "$frames"
