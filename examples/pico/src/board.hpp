@@ -16,8 +16,8 @@ inline constexpr unsigned kFramePin = 15;   // high while a frame is rendered an
 
 // clk_sys 133 MHz (PLL_SYS: 12 MHz * 133 / 6 / 2); clk_peri 125 MHz from PLL_USB
 // (12 MHz * 125 / 6 / 2), so that SPI0 runs at clk_peri / 2 = 62.5 MHz, the ST7789's
-// fastest write clock. USB and the ADC, which also hang on PLL_USB, are not used and are
-// stopped.
+// fastest write clock. USB, the ADC and the RTC, which also hang on PLL_USB, are not used;
+// their clocks are stopped.
 inline constexpr uint32_t kSysHz = 133000000;
 inline constexpr uint32_t kPeriHz = 125000000;
 inline constexpr uint32_t kSpiHz = 62500000;

@@ -19,12 +19,15 @@ namespace {
 
 namespace board = fixel_pico::board;
 
-// clk_sys from PLL_SYS, clk_peri from PLL_USB (board.hpp says why).
+// clk_sys from PLL_SYS, clk_peri from PLL_USB (board.hpp says why). VCO = output x both
+// post dividers: 1596 MHz and 1500 MHz, inside the PLL's 750..1600 MHz.
 void setup_clocks() {
-  set_sys_clock_pll(1596u * MHZ, 6, 2);  // 133 MHz
+  constexpr uint kPostDiv1 = 6, kPostDiv2 = 2;
+  set_sys_clock_pll(board::kSysHz * kPostDiv1 * kPostDiv2, kPostDiv1, kPostDiv2);
   clock_stop(clk_usb);
   clock_stop(clk_adc);
-  pll_init(pll_usb, 1, 1500u * MHZ, 6, 2);  // 125 MHz
+  clock_stop(clk_rtc);
+  pll_init(pll_usb, 1, board::kPeriHz * kPostDiv1 * kPostDiv2, kPostDiv1, kPostDiv2);
   clock_configure(clk_peri, 0, CLOCKS_CLK_PERI_CTRL_AUXSRC_VALUE_CLKSRC_PLL_USB, board::kPeriHz, board::kPeriHz);
 }
 
