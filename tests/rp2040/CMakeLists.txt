@@ -5,20 +5,23 @@
 #
 # PICO_SDK_PATH and FIXEL_RP2040_BOOTROM: cache variables, else the environment variables
 # of the same names, else the fixtures beside the repository (../shared/...) if they exist.
+# An empty cache value is looked for again at every configure, a found one is kept.
+set(_shared ${PROJECT_SOURCE_DIR}/../shared)
+set(_default_PICO_SDK_PATH ${_shared}/pico-sdk)
+set(_default_FIXEL_RP2040_BOOTROM ${_shared}/rp2040/bootrom-b1.bin)
+set(_doc_PICO_SDK_PATH "Raspberry Pi Pico SDK for the rp2040 test")
+set(_doc_FIXEL_RP2040_BOOTROM "RP2040 B1 boot ROM image (16 KiB) for the rp2040 test")
 foreach(_v PICO_SDK_PATH FIXEL_RP2040_BOOTROM)
-  if(NOT ${_v} AND DEFINED ENV{${_v}})
-    set(${_v} "$ENV{${_v}}")
+  if(NOT ${_v})
+    set(_found "")
+    if(DEFINED ENV{${_v}})
+      set(_found "$ENV{${_v}}")
+    elseif(EXISTS ${_default_${_v}})
+      get_filename_component(_found ${_default_${_v}} REALPATH)
+    endif()
+    set(${_v} "${_found}" CACHE STRING "${_doc_${_v}}" FORCE)
   endif()
 endforeach()
-set(_shared ${PROJECT_SOURCE_DIR}/../shared)
-if(NOT PICO_SDK_PATH AND EXISTS ${_shared}/pico-sdk/pico_sdk_init.cmake)
-  get_filename_component(PICO_SDK_PATH ${_shared}/pico-sdk REALPATH)
-endif()
-if(NOT FIXEL_RP2040_BOOTROM AND EXISTS ${_shared}/rp2040/bootrom-b1.bin)
-  get_filename_component(FIXEL_RP2040_BOOTROM ${_shared}/rp2040/bootrom-b1.bin REALPATH)
-endif()
-set(PICO_SDK_PATH "${PICO_SDK_PATH}" CACHE PATH "Raspberry Pi Pico SDK for the rp2040 test")
-set(FIXEL_RP2040_BOOTROM "${FIXEL_RP2040_BOOTROM}" CACHE FILEPATH "RP2040 B1 boot ROM image (16 KiB)")
 set(FIXEL_RP2040_FRAMES 3 CACHE STRING "frames the rp2040 test renders under the emulator")
 
 # The host side: the same baked scene as the example, rendered by the host's core.
