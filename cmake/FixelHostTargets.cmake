@@ -1,7 +1,7 @@
 # Helpers for host-side targets (host_sim, boards, tests).
 
-# Host code: the full standard library, warnings as errors.
-set(FIXEL_HOST_FLAGS -Wall -Wextra -Werror)
+# Host code: the full standard library; warnings are errors with FIXEL_WERROR=ON.
+set(FIXEL_HOST_FLAGS -Wall -Wextra ${FIXEL_WERROR_FLAGS})
 
 # fixel_glob_library(<name> <dir> [LINK <libs...>])
 # A static library of every .cpp in <dir> (recursively); an INTERFACE

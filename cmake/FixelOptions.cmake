@@ -9,11 +9,17 @@ option(FIXEL_WITH_FUZZ "Build libFuzzer targets (needs clang)" ON)
 option(FIXEL_WITH_BENCH "Build Google Benchmark microbenchmarks" ON)
 option(FIXEL_SANITIZE "Build host code with ASan + UBSan" OFF)
 
-# Flags that every core/ translation unit gets, host or cross: freestanding
-# C++17 with warnings as errors. core/ must not depend on exceptions, RTTI,
-# the heap, stdio or libm; cmake/check-no-float.cmake enforces the symbol side.
-set(FIXEL_CORE_FLAGS -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow -Werror
-    -fno-exceptions -fno-rtti -fno-threadsafe-statics)
+# Only the core and its install rules: no host_sim, boards, tests, fuzzers or firmware, and
+# none of their dependencies (libpng, nlohmann-json, tinyobjloader, CLI11, Catch2). The
+# default when fixel is not the top-level project (FetchContent, add_subdirectory).
+if(PROJECT_IS_TOP_LEVEL)
+  set(_fixel_core_only_default OFF)
+else()
+  set(_fixel_core_only_default ON)
+endif()
+option(FIXEL_CORE_ONLY "Configure only fixel::core (no host or firmware parts)" ${_fixel_core_only_default})
+
+include(FixelCoreFlags)
 
 # Host-side code (host_sim, boards, tests) may use the full standard library.
 set(FIXEL_HOST_WARNINGS -Wall -Wextra -Wno-sign-compare)

@@ -18,7 +18,7 @@ set(_fw_cpus_mps2 cortex-m0 cortex-m3 cortex-m4)
 set(_fw_cpus_versatilepb arm926ej-s)
 set(FIXEL_FW_BOARDS lm3s6965evb microbit mps2 versatilepb)
 
-# Firmware is freestanding like core/: the same warning set.
+# Firmware is freestanding like core/: the same warning set (errors with FIXEL_WERROR=ON).
 set(FIXEL_FW_FLAGS ${FIXEL_CORE_FLAGS} -fno-common)
 
 set(_fw_common

@@ -379,6 +379,7 @@ inline uint32_t rsqrt_mant1(uint32_t u) noexcept {
   return static_cast<uint32_t>((umul_wide_inl(y, z) + (uint64_t{1} << 31)) >> 32);  // y z / 2
 }
 
+#if !FIXEL_64BIT  // only cos_scale's 32-bit path needs it (an unused function elsewhere)
 // clz(v) & ~1 for v != 0: the even shift that puts v in [2^30, 2^32). Cortex-M0 has no CLZ
 // (__builtin_clz is a library call there): four halving steps instead, the same value.
 __attribute__((always_inline)) inline int even_clz(uint32_t v) noexcept {
@@ -401,6 +402,7 @@ __attribute__((always_inline)) inline int even_clz(uint32_t v) noexcept {
   return __builtin_clz(v) & ~1;
 #endif
 }
+#endif
 
 // The cosines' common factor at one pixel, from |u|^2 (Q60, u in Q30 units): with the even
 // shift k that puts |u|^2 << k in [2^62, 2^64), u' = u 2^(k/2) has |u'| in [2^31, 2^32), so

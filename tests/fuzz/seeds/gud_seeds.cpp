@@ -4,6 +4,8 @@
 // byte (a control IN reply length, or an outcome: >= 0xF8 an error, 0xF7 a short bulk
 // write) followed by the reply bytes. Change both together; test_fuzz_replay checks that
 // corpus/gud_descriptor/ holds what this file writes.
+#include <iterator>
+
 #include "gud/gud_protocol.hpp"
 #include "seed_writer.hpp"
 #include "seeds.hpp"
@@ -31,13 +33,18 @@ gud::DisplayMode mode(uint16_t w, uint16_t h, uint32_t flags = 0) {
   return m;
 }
 
+// The formats the scripted device offers by default. A named array, copied by range: GCC 12
+// at -O3 reads the hidden array behind a brace-initialised vector member as "maybe
+// uninitialized" inside Script's implicit constructor.
+constexpr uint8_t kDefaultFormats[] = {gud::FORMAT_RGB565, gud::FORMAT_XRGB8888};
+
 struct Script {
   bool prefer_xrgb = false;
   unsigned polls = 2;
   uint32_t max_frame_bytes = 1u << 20;
   uint16_t max_width = 8192, max_height = 8192;
   gud::DisplayDescriptor descriptor = desc();
-  std::vector<uint8_t> formats = {gud::FORMAT_RGB565, gud::FORMAT_XRGB8888};
+  std::vector<uint8_t> formats{std::begin(kDefaultFormats), std::end(kDefaultFormats)};
   std::vector<gud::DisplayMode> modes = {mode(32, 24, gud::MODE_FLAG_PREFERRED)};
   bool status_on_set = false;
   unsigned frames = 1;  // SET_BUFFERs per frame
