@@ -6,6 +6,8 @@
 #    is present, so that one `ctest` covers host, emulated boards and the
 #    no-float check.
 #  - cross (CMAKE_CROSSCOMPILING, toolchain file in cmake/): core + firmware.
+# With FIXEL_CORE_ONLY=ON (the default when fixel is not the top-level project, e.g.
+# FetchContent) only core/ is configured: no host dependency is looked for.
 cmake_minimum_required(VERSION 3.25)
 project(fixel VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -20,7 +22,9 @@ include(FixelSummary)
 
 add_subdirectory(core)
 
-if(CMAKE_CROSSCOMPILING)
+if(FIXEL_CORE_ONLY)
+  fixel_feature("host and firmware" OFF "FIXEL_CORE_ONLY=ON")
+elseif(CMAKE_CROSSCOMPILING)
   add_subdirectory(firmware)
 else()
   include(FixelHostDeps)

@@ -3,34 +3,44 @@
 # for every ARM target; see core/README.md for what each header owns.
 #
 # This directory also builds on its own (add_subdirectory(<fixel>/core) from a
-# firmware project), so it defines what it needs when the top level did not.
+# firmware project, or cmake -S core), so it defines what it needs when the top
+# level did not. It adds no architecture flags: the CPU, FPU and float ABI are
+# the builder's (toolchain file or CMAKE_CXX_FLAGS), so the archive links with
+# the consumer's own code.
 cmake_minimum_required(VERSION 3.16)
 if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   project(fixel_core VERSION 0.1.0 LANGUAGES CXX)
 endif()
+set(FIXEL_CMAKE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../cmake)
 if(NOT DEFINED FIXEL_CORE_FLAGS)
-  set(FIXEL_CORE_FLAGS -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow
-      -fno-exceptions -fno-rtti -fno-threadsafe-statics)
+  include(${FIXEL_CMAKE_DIR}/FixelCoreFlags.cmake)
 endif()
 file(GLOB_RECURSE FIXEL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB_RECURSE FIXEL_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*.hpp)
 
 add_library(fixel_core STATIC ${FIXEL_CORE_SOURCES} ${FIXEL_CORE_HEADERS})
 add_library(fixel::core ALIAS fixel_core)
-target_include_directories(fixel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(fixel_core PROPERTIES EXPORT_NAME core)
+target_include_directories(fixel_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_compile_features(fixel_core PUBLIC cxx_std_17)
 target_compile_options(fixel_core PRIVATE ${FIXEL_CORE_FLAGS})
 # Consumers (tests, host tools) include core headers too; they must compile
 # cleanly under -Wconversion there as well, so the headers carry no warnings.
 
 if(CMAKE_CROSSCOMPILING)
-  # The build itself fails if the ARM archive needs float, libm or the heap.
+  # The build itself fails if the ARM archive needs float, libm or the heap, or
+  # (hard float) contains VFP arithmetic.
   add_custom_command(TARGET fixel_core POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DFILE=$<TARGET_FILE:fixel_core>
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/../cmake/check-no-float.cmake
-    COMMENT "Checking fixel_core (${FIXEL_ARM_CPU}) for float/libm/heap symbols"
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} -DFILE=$<TARGET_FILE:fixel_core>
+            -P ${FIXEL_CMAKE_DIR}/check-no-float.cmake
+    COMMENT "Checking fixel_core (${CMAKE_SYSTEM_PROCESSOR} ${FIXEL_ARM_CPU}) for float/libm/heap symbols and VFP arithmetic"
     VERBATIM)
   if(COMMAND fixel_feature)
     fixel_feature("core no-float check" ON "post-build on ${FIXEL_ARM_CPU}")
   endif()
 endif()
+
+# cmake --install: headers, the archive, fixelConfig.cmake (fixel::core) and fixel-core.pc.
+include(${FIXEL_CMAKE_DIR}/FixelCoreInstall.cmake)
