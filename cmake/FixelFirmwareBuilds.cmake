@@ -8,7 +8,10 @@ include(ExternalProject)
 # sub-build -> core and build type. Cortex-M0 is the size-constrained target
 # (-Os); cortex-m0-o2 builds only the benchmark harness at -O2, so that the M0
 # instruction counts can be compared with the M3's at the same optimisation.
-set(FIXEL_ARM_TARGETS cortex-m0 cortex-m3 cortex-m4 arm926ej-s cortex-m0-o2)
+# cortex-m4f is the core alone, hard float (what a Cortex-M4F firmware project
+# installs and links; examples/m4f-baremetal and tests/packaging use it); every
+# other sub-build is soft float.
+set(FIXEL_ARM_TARGETS cortex-m0 cortex-m3 cortex-m4 arm926ej-s cortex-m0-o2 cortex-m4f)
 set(_bt_cortex-m0 MinSizeRel)
 set(_bt_cortex-m3 Release)
 set(_bt_cortex-m4 Release)
@@ -16,11 +19,24 @@ set(_bt_arm926ej-s Release)
 set(_bt_cortex-m0-o2 Release)
 set(_cpu_cortex-m0-o2 cortex-m0)
 set(_apps_cortex-m0-o2 bench)
+set(_bt_cortex-m4f Release)
+set(_cpu_cortex-m4f cortex-m4)
+set(_fpu_cortex-m4f fpv4-sp-d16)
+set(_abi_cortex-m4f hard)
+set(_core_only_cortex-m4f ON)
 
 foreach(t IN LISTS FIXEL_ARM_TARGETS)
   set(cpu ${t})
   if(_cpu_${t})
     set(cpu ${_cpu_${t}})
+  endif()
+  set(abi soft)
+  if(_abi_${t})
+    set(abi ${_abi_${t}})
+  endif()
+  set(core_only OFF)
+  if(_core_only_${t})
+    set(core_only ON)
   endif()
   set(FIXEL_ARM_BUILD_DIR_${t} ${CMAKE_BINARY_DIR}/arm/${t})
   ExternalProject_Add(fixel_arm_${t}
@@ -30,6 +46,10 @@ foreach(t IN LISTS FIXEL_ARM_TARGETS)
     CMAKE_ARGS
       -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/toolchain-arm-none-eabi.cmake
       -DFIXEL_ARM_CPU=${cpu}
+      -DFIXEL_ARM_FLOAT_ABI=${abi}
+      "-DFIXEL_ARM_FPU=${_fpu_${t}}"
+      -DFIXEL_CORE_ONLY=${core_only}
+      -DFIXEL_WERROR=${FIXEL_WERROR}
       -DCMAKE_BUILD_TYPE=${_bt_${t}}
       "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG"
       "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG"
@@ -38,15 +58,16 @@ foreach(t IN LISTS FIXEL_ARM_TARGETS)
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
     USES_TERMINAL_BUILD ON)
-  if(TARGET fixel_host_tools)
+  if(TARGET fixel_host_tools AND NOT core_only)
     add_dependencies(fixel_arm_${t} fixel_host_tools)
   endif()
 endforeach()
 
-# The same no-float check as the cross build's post-build step, visible in ctest.
-foreach(cpu cortex-m0 cortex-m3)
+# The same no-float check as the cross build's post-build step, visible in ctest
+# (on the hard-float archive also the disassembly: no VFP arithmetic).
+foreach(cpu cortex-m0 cortex-m3 cortex-m4f)
   add_test(NAME core_no_float_${cpu}
-    COMMAND ${CMAKE_COMMAND} -DNM=arm-none-eabi-nm
+    COMMAND ${CMAKE_COMMAND} -DNM=arm-none-eabi-nm -DOBJDUMP=arm-none-eabi-objdump
             -DFILE=${FIXEL_ARM_BUILD_DIR_${cpu}}/core/libfixel_core.a
             -P ${PROJECT_SOURCE_DIR}/cmake/check-no-float.cmake)
   set_tests_properties(core_no_float_${cpu} PROPERTIES LABELS unit)

@@ -1,7 +1,8 @@
 // Cortex-M (M0/M3/M4) entry: the vector table, Reset_Handler, and a HardFault
 // handler that reports the faulting PC over semihosting and exits with 3, so a
 // crash fails its QEMU test at once instead of hanging until the timeout.
-// Every other exception reports its number and exits with 5.
+// Every other exception reports its number and exits with 5. In an FPU build
+// (hard float) Reset_Handler turns the FPU on first.
 #include <stdint.h>
 
 #include "runtime.hpp"
@@ -46,10 +47,35 @@ __attribute__((section(".vectors"), used)) const Vector g_vectors[kVectors] = {
     Default_Handler, Default_Handler,
 };
 
-extern "C" [[noreturn]] void Reset_Handler() {
+namespace {
+[[noreturn]] inline void reset_body() {
   fw::paint_stack();
   fw_start();
 }
+}  // namespace
+
+#if defined(__ARM_FP)
+// An FPU build (-mfloat-abi=hard or softfp): GCC uses VFP registers even in integer code
+// (vldr/vstr for 64-bit values), and the FPU is off after reset, so any such instruction
+// would fault. CPACR (0xE000ED88) bits 20-23 give CP10/CP11 full access; the barriers make
+// the change visible before the first C++ instruction, hence an asm entry.
+// See docs/porting-hard-float.md.
+extern "C" [[noreturn]] void fw_reset_fpu_on() { reset_body(); }
+
+extern "C" __attribute__((naked)) void Reset_Handler() {
+  __asm__ volatile(
+      "ldr r0, =0xE000ED88\n"
+      "ldr r1, [r0]\n"
+      "orr r1, r1, #0x00F00000\n"
+      "str r1, [r0]\n"
+      "dsb\n"
+      "isb\n"
+      "b fw_reset_fpu_on\n"
+      ".ltorg\n");
+}
+#else
+extern "C" [[noreturn]] void Reset_Handler() { reset_body(); }
+#endif
 
 // Finds the exception frame (MSP or PSP, from EXC_RETURN bit 2) and hands it
 // over. Thumb-1 only, so the same code serves the M0.
