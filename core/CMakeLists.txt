@@ -31,9 +31,13 @@ target_compile_options(fixel_core PRIVATE ${FIXEL_CORE_FLAGS})
 
 if(CMAKE_CROSSCOMPILING)
   # The build itself fails if the ARM archive needs float, libm or the heap, or
-  # (hard float) contains VFP arithmetic.
+  # (hard float) contains VFP arithmetic (the disassembly check is ARM-only).
+  set(_fixel_objdump "")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(arm|ARM|cortex)")
+    set(_fixel_objdump ${CMAKE_OBJDUMP})
+  endif()
   add_custom_command(TARGET fixel_core POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} -DFILE=$<TARGET_FILE:fixel_core>
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${_fixel_objdump} -DFILE=$<TARGET_FILE:fixel_core>
             -P ${FIXEL_CMAKE_DIR}/check-no-float.cmake
     COMMENT "Checking fixel_core (${CMAKE_SYSTEM_PROCESSOR} ${FIXEL_ARM_CPU}) for float/libm/heap symbols and VFP arithmetic"
     VERBATIM)
