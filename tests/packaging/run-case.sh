@@ -126,9 +126,9 @@ case $case_name in
     same_frame "$dir/build/fixel_cube"
     ;;
   m4f-qemu)  # the installed hard-float core in a Cortex-M4F image under QEMU mps2-an386
-    : "${ARM_M4F_BUILD:?}"
     need arm-none-eabi-gcc
     need qemu-system-arm
+    [ -n "${ARM_M4F_BUILD:-}" ] || skip "no ARM sub-builds in this build (FIXEL_FIRMWARE=OFF)"
     [ -f "$ARM_M4F_BUILD/core/libfixel_core.a" ] || fail "no hard-float core build in $ARM_M4F_BUILD"
     cmake --install "$ARM_M4F_BUILD" --prefix "$dir/prefix" > "$dir/install.log"
     installed_ok "$dir/prefix"
