@@ -1,7 +1,7 @@
 # Catch2 tests. Every tests/<label>/<name>.cpp is one executable, and every
 # Catch2 case in it is its own CTest test (catch_discover_tests) carrying the
 # directory's label, so `ctest -L unit` picks a group. A label directory with
-# its own CMakeLists.txt (qemu, fuzz) registers its tests itself.
+# its own CMakeLists.txt (qemu, fuzz, packaging, rp2040) registers its tests itself.
 add_library(fixel_test_main STATIC support/catch_main.cpp support/catch_pch.cpp)
 target_compile_definitions(fixel_test_main PUBLIC FIXEL_CATCH2_MAJOR=${FIXEL_CATCH2_MAJOR})
 target_include_directories(fixel_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
@@ -26,7 +26,7 @@ set_source_files_properties(support/catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HE
 
 get_property(FIXEL_BOARD_LIBS GLOBAL PROPERTY FIXEL_BOARD_LIBS)
 
-foreach(label unit accuracy image driver qemu fuzz rp2040)
+foreach(label unit accuracy image driver qemu fuzz packaging rp2040)
   set(dir ${CMAKE_CURRENT_SOURCE_DIR}/${label})
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${label})
