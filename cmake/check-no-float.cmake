@@ -1,8 +1,11 @@
-# Fails when an ARM archive or object references float, double, libm, heap,
-# stdio or exception symbols. Run as:
+# Fails when an ARM or RISC-V archive or object references float, double, libm,
+# heap, stdio or exception symbols. Run as:
 #   cmake -DNM=arm-none-eabi-nm -DFILE=libfixel_core.a -P check-no-float.cmake
-# core/ must run on a Cortex-M0 with no FPU and no libm; a stray `float` turns
-# into __aeabi_f* soft-float calls, which this catches.
+#   cmake -DNM=riscv64-unknown-elf-nm -DFILE=libfixel_core.a -P check-no-float.cmake
+# core/ must run on a Cortex-M0 or an RV32IMC with no FPU and no libm; a stray
+# `float` turns into soft-float calls, which this catches: __aeabi_f*/__aeabi_d*
+# on ARM, libgcc's generic names (__addsf3, __muldf3, __fixsfsi, __floatsisf,
+# __extendsfdf2, __eqsf2, ...) on RISC-V ilp32.
 if(NOT NM OR NOT FILE)
   message(FATAL_ERROR "usage: cmake -DNM=<nm> -DFILE=<archive> -P check-no-float.cmake")
 endif()
@@ -13,10 +16,16 @@ endif()
 set(forbidden
   "__aeabi_[fd][a-z0-9]*" "__aeabi_[if]2[fd]" "__aeabi_ui2[fd]" "__aeabi_l2[fd]" "__aeabi_ul2[fd]"
   "__(add|sub|mul|div|neg|fix|float|extend|trunc)[a-z]*[sd]f[0-9]*"
+  "__(add|sub|mul|div|neg)[sdtx]f[23]" "__(eq|ne|lt|le|gt|ge|unord|cmp)[sdtx]f2"
+  "__fix(uns)?[sdtx]f[sdt]i" "__float(un)?[sdt]i[sdtx]f" "__(extend|trunc)[hsdtx]f[hsdtx]f2"
+  "__powi[sdtx]f2" "__(mul|div)[sdtx]c3"
   "sqrtf?" "powf?" "expf?" "logf?" "sinf?" "cosf?" "tanf?" "atan2f?" "floorf?" "ceilf?" "fabsf?" "roundf?" "lroundf?"
+  "truncf?" "fmodf?" "exp2f?" "log2f?" "log10f?" "hypotf?" "ldexpf?" "frexpf?" "modff?" "asinf?" "acosf?" "atanf?"
+  "rintf?" "lrintf?"
   "malloc" "calloc" "realloc" "free" "_Zn[wa][jm]" "_Zn[wa][jm]RKSt9nothrow_t" "_Zd[la]Pv[jm]?"
   "printf" "sprintf" "snprintf" "puts" "putchar" "fwrite"
-  "__cxa_throw" "__cxa_allocate_exception" "__gxx_personality_v0" "_ZTI[A-Za-z0-9_]*")
+  "__cxa_throw" "__cxa_allocate_exception" "__gxx_personality_v0" "_ZTI[A-Za-z0-9_]*"
+  "__cxa_begin_catch" "_Unwind_[A-Za-z_]*")
 set(hits "")
 string(REPLACE "\n" ";" lines "${undefined}")
 foreach(line IN LISTS lines)

@@ -1,4 +1,5 @@
-# Bare-metal applications, built only in cross builds (see cmake/toolchain-arm-none-eabi.cmake).
+# Bare-metal applications, built only in cross builds (cmake/toolchain-arm-none-eabi.cmake,
+# cmake/toolchain-riscv32-elf.cmake).
 # Each app lives in firmware/<app>/ with its own CMakeLists.txt that calls
 # fixel_firmware(); the board glue lives in boards/<board>/ (cross-only code, no
 # CMakeLists.txt there) and is compiled here, together with the startup code,
@@ -16,7 +17,15 @@ set(_fw_cpus_lm3s6965evb cortex-m3)
 set(_fw_cpus_microbit cortex-m0)
 set(_fw_cpus_mps2 cortex-m0 cortex-m3 cortex-m4)
 set(_fw_cpus_versatilepb arm926ej-s)
-set(FIXEL_FW_BOARDS lm3s6965evb microbit mps2 versatilepb)
+# QEMU riscv32 virt (-bios none), RV32IMC code: line stream, benchmark, instret counting.
+set(_fw_cpus_riscv_virt rv32imc)
+set(FIXEL_FW_BOARDS lm3s6965evb microbit mps2 versatilepb riscv_virt)
+# The core this sub-build compiles for: the ARM -mcpu or the RISC-V -march.
+if(CMAKE_SYSTEM_PROCESSOR STREQUAL "riscv32")
+  set(FIXEL_FW_CPU ${FIXEL_RISCV_ARCH})
+else()
+  set(FIXEL_FW_CPU ${FIXEL_ARM_CPU})
+endif()
 
 # Firmware is freestanding like core/: the same warning set.
 set(FIXEL_FW_FLAGS ${FIXEL_CORE_FLAGS} -fno-common)
@@ -26,21 +35,30 @@ set(_fw_common
   ${FIXEL_FW_DIR}/common/runtime.cpp
   ${FIXEL_FW_DIR}/common/line_out.cpp
   ${FIXEL_FW_DIR}/common/stats_out.cpp)
-if(FIXEL_ARM_CPU STREQUAL "arm926ej-s")
+if(CMAKE_SYSTEM_PROCESSOR STREQUAL "riscv32")
+  # Entry, trap report and the instret counter (firmware/riscv/); picolibc via the toolchain.
+  list(APPEND _fw_common ${FIXEL_FW_DIR}/riscv/startup_riscv.S ${FIXEL_FW_DIR}/riscv/start_riscv.cpp
+       ${FIXEL_FW_DIR}/riscv/instret.cpp)
+  set(_fw_core_dir ${FIXEL_FW_DIR}/riscv)  # riscv/instret.hpp
+elseif(FIXEL_ARM_CPU STREQUAL "arm926ej-s")
   list(APPEND _fw_common ${FIXEL_FW_DIR}/common/startup_arm926.S ${FIXEL_FW_DIR}/common/start_arm926.cpp)
 else()
   list(APPEND _fw_common ${FIXEL_FW_DIR}/common/startup_cortexm.cpp)
 endif()
+if(NOT CMAKE_SYSTEM_PROCESSOR STREQUAL "riscv32")
+  set(_fw_libc_link --specs=nano.specs)  # newlib-nano (ARM); RISC-V links picolibc
+endif()
 
 foreach(board IN LISTS FIXEL_FW_BOARDS)
-  if(NOT FIXEL_ARM_CPU IN_LIST _fw_cpus_${board})
+  if(NOT FIXEL_FW_CPU IN_LIST _fw_cpus_${board})
     continue()
   endif()
   file(GLOB _board_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/boards/${board}/*.cpp)
   # An OBJECT library, so that the vector table and startup are always linked
   # (a static archive member nobody references would be dropped).
   add_library(fw_board_${board} OBJECT ${_fw_common} ${_board_srcs})
-  target_include_directories(fw_board_${board} PUBLIC ${FIXEL_FW_DIR}/common ${PROJECT_SOURCE_DIR}/boards)
+  target_include_directories(fw_board_${board} PUBLIC ${FIXEL_FW_DIR}/common ${_fw_core_dir}
+                             ${PROJECT_SOURCE_DIR}/boards)
   target_compile_options(fw_board_${board} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${FIXEL_FW_FLAGS}>)
   target_compile_definitions(fw_board_${board} PUBLIC FIXEL_BOARD_${board}=1)
   target_link_libraries(fw_board_${board} PUBLIC fixel::core)
@@ -51,7 +69,7 @@ endforeach()
 # otherwise, so every app can list all the boards it supports.
 function(fixel_firmware name)
   cmake_parse_arguments(A "" "BOARD" "SOURCES;LIBS;INCLUDES;SCENES" ${ARGN})
-  if(NOT FIXEL_ARM_CPU IN_LIST _fw_cpus_${A_BOARD})
+  if(NOT FIXEL_FW_CPU IN_LIST _fw_cpus_${A_BOARD})
     return()
   endif()
   # FIXEL_FW_APPS (a list, empty = all) restricts a sub-build to some apps.
@@ -71,7 +89,7 @@ function(fixel_firmware name)
   target_link_libraries(${name} PRIVATE fw_board_${A_BOARD} fixel::core ${A_LIBS})
   target_link_options(${name} PRIVATE
     -L${FIXEL_FW_DIR}/ld -T${FIXEL_FW_DIR}/ld/${A_BOARD}.ld
-    --specs=nano.specs -Wl,-Map=${FIXEL_FW_BIN_DIR}/${name}.map -Wl,--no-warn-rwx-segments)
+    ${_fw_libc_link} -Wl,-Map=${FIXEL_FW_BIN_DIR}/${name}.map -Wl,--no-warn-rwx-segments)
   set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS
     ${FIXEL_FW_DIR}/ld/${A_BOARD}.ld ${FIXEL_FW_DIR}/ld/sections.ld)
   # Sizes go into <name>.size (text data bss) for the README table; the check
@@ -99,3 +117,9 @@ foreach(d IN LISTS _fw_dirs)
     add_subdirectory(${d})
   endif()
 endforeach()
+
+# RISC-V: an archive that must fail the no-float check (see riscv/float_probe.cpp).
+if(CMAKE_SYSTEM_PROCESSOR STREQUAL "riscv32")
+  add_library(fw_float_probe STATIC ${FIXEL_FW_DIR}/riscv/float_probe.cpp)
+  set_target_properties(fw_float_probe PROPERTIES ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/probe)
+endif()

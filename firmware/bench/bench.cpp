@@ -1,17 +1,18 @@
-// mps2 benchmark harness. Under `-icount shift=0` each SysTick tick is 40
-// instructions (validated by firmware/icount_check). For S1 at 240x240 RGB565
+// Benchmark harness (mps2 and riscv32 virt). Under `-icount shift=0` each SysTick tick is 40
+// instructions on mps2, each instret tick one on RISC-V (fw::icount, validated by
+// firmware/icount_check). For S1 at 240x240 RGB565
 // it prints, per shading mode (flat, Gouraud, Gouraud with RenderTarget::affine, Phong):
-//   FIXEL BENCH mode=<m> ticks=<t> instructions=<t*40> pixels_covered=<n> hash=<fnv>
+//   FIXEL BENCH mode=<m> ticks=<t> instructions=<t*per tick> pixels_covered=<n> hash=<fnv>
 // where the timed frame goes to a sink that drops the lines (the transport is
 // not the renderer's cost) and a second, untimed frame goes to a ChecksumSink
-// whose hash the host test compares with its own render: the M0/M3/M4 frames
+// whose hash the host test compares with its own render: the M0/M3/M4/RV32IMC frames
 // must be bit-identical to the host's. Then the cost of one general lighting
 // evaluation (fixel::shade, S1's material and light) over 1024 mesh normals:
-//   FIXEL BENCH lighting evaluations=1024 ticks=<t> instructions=<t*40>
+//   FIXEL BENCH lighting evaluations=1024 ticks=<t> instructions=<t*per tick>
 #include "fixel/checksum_sink.hpp"
 #include "fixel/lighting.hpp"
 #include "fixel/renderer.hpp"
-#include "mps2/icount.hpp"
+#include "instruction_counter.hpp"
 #include "app_config.hpp"
 #include "runtime.hpp"
 #include "scene_s1_sphere.hpp"
@@ -39,9 +40,9 @@ bool bench_mode(fixel::Renderer& r, fixel::Shading mode, const char* name, bool 
   DropSink drop;
   fixel::RenderStats stats;
   bool wrapped = false;
-  fw::mps2::counter_start();
+  fw::icount::counter_start();
   const bool ok = r.render(scene, target, drop, &stats);
-  const uint32_t ticks = fw::mps2::counter_ticks(&wrapped);
+  const uint32_t ticks = fw::icount::counter_ticks(&wrapped);
   fixel::ChecksumSink sum;
   fixel::RenderStats stats2;
   const bool ok2 = r.render(scene, target, sum, &stats2);
@@ -51,7 +52,7 @@ bool bench_mode(fixel::Renderer& r, fixel::Shading mode, const char* name, bool 
   sh::write(" ticks=");
   sh::write_dec(ticks);
   sh::write(" instructions=");
-  sh::write_dec(ticks * fw::mps2::kInstructionsPerTick);
+  sh::write_dec(ticks * fw::icount::kInstructionsPerTick);
   sh::write(" pixels_covered=");
   sh::write_dec(stats.pixels_covered);
   sh::write(" hash=");
@@ -79,18 +80,18 @@ bool bench_lighting() {
   const fixel::Vec3<fixel::Q16_16> p{};
   uint32_t acc = 0;
   bool wrapped = false;
-  fw::mps2::counter_start();
+  fw::icount::counter_start();
   for (uint32_t i = 0; i < kN; ++i) {
     const fixel::Rgb15 c = fixel::shade(m, env, normals[i], p);
     acc += uint32_t{c.r} + c.g + c.b;
   }
-  const uint32_t ticks = fw::mps2::counter_ticks(&wrapped);
+  const uint32_t ticks = fw::icount::counter_ticks(&wrapped);
   sh::write("FIXEL BENCH lighting evaluations=");
   sh::write_dec(kN);
   sh::write(" ticks=");
   sh::write_dec(ticks);
   sh::write(" instructions=");
-  sh::write_dec(ticks * fw::mps2::kInstructionsPerTick);
+  sh::write_dec(ticks * fw::icount::kInstructionsPerTick);
   sh::write(" checksum=");
   sh::write_dec(acc);
   sh::write("\n");

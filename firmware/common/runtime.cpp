@@ -77,7 +77,7 @@ namespace fw {
 void frame_done_and_idle() {
   fw::semihost::write("FIXEL FRAME DONE\n");
   for (;;) {
-#if defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M'
+#if (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M') || defined(__riscv)
     __asm__ volatile("wfi");
 #else
     // ARM926: CP15 wait for interrupt.

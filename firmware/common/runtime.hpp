@@ -1,6 +1,6 @@
 // The C++ runtime start shared by every board: .data copy, .bss clear,
 // static constructors, main(), exit over semihosting. The per-core entry
-// (startup_cortexm.cpp, startup_arm926.S) sets up the stack and calls
+// (startup_cortexm.cpp, startup_arm926.S, riscv/startup_riscv.S) sets up the stack and calls
 // fw_start(). Also the stack-paint measurement (memory budget reports).
 #pragma once
 #include <stdint.h>

@@ -1,5 +1,6 @@
 // See semihost.hpp. The trap differs by core: BKPT 0xAB on M-profile (Thumb),
-// SVC 0x123456 in ARM state on the ARM926.
+// SVC 0x123456 in ARM state on the ARM926, and on RISC-V an EBREAK between two marker
+// instructions (the RISC-V semihosting spec: op in a0, argument in a1, result in a0).
 #include "semihost.hpp"
 
 namespace fw::semihost {
@@ -29,6 +30,19 @@ uint32_t console() {
 }  // namespace
 
 uint32_t call(uint32_t op, const void* arg) {
+#if defined(__riscv)
+  register uint32_t a0 __asm__("a0") = op;
+  register const void* a1 __asm__("a1") = arg;
+  // The three instructions must be uncompressed and on one page (QEMU reads the neighbours
+  // of the EBREAK): norvc, and 16-byte alignment keeps the 12 bytes inside a page.
+  __asm__ volatile(
+      ".option push\n.option norvc\n.balign 16\n"
+      "slli zero, zero, 0x1f\nebreak\nsrai zero, zero, 7\n.option pop"
+      : "+r"(a0)
+      : "r"(a1)
+      : "memory");
+  return a0;
+#else
   register uint32_t r0 __asm__("r0") = op;
   register const void* r1 __asm__("r1") = arg;
 #if defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M'
@@ -37,6 +51,7 @@ uint32_t call(uint32_t op, const void* arg) {
   __asm__ volatile("svc 0x123456" : "+r"(r0) : "r"(r1) : "memory");
 #endif
   return r0;
+#endif
 }
 
 void write(const char* s, size_t len) {

@@ -14,6 +14,7 @@ SECTIONS
         *(.text .text.*)
         *(.glue_7 .glue_7t .vfp11_veneer .v4_bx)
         *(.rodata .rodata.*)
+        *(.srodata .srodata.*)
         . = ALIGN(4);
         __init_array_start = .;
         KEEP(*(SORT(.init_array.*)))
@@ -29,6 +30,8 @@ SECTIONS
     {
         __data_start = .;
         *(.data .data.*)
+        __sdata_start = .;
+        *(.sdata .sdata.*)
         . = ALIGN(4);
         __data_end = .;
     } > RAM AT > FLASH
@@ -37,10 +40,15 @@ SECTIONS
     .bss (NOLOAD) : ALIGN(4)
     {
         __bss_start = .;
+        *(.sbss .sbss.* .scommon)
         *(.bss .bss.* COMMON)
         . = ALIGN(8);
         __bss_end = .;
     } > RAM
+
+    /* RISC-V: gp-relative addressing reaches +-2 KiB around gp, over .sdata and .sbss
+     * (the startup code loads gp; on ARM nothing refers to it). */
+    PROVIDE(__global_pointer$ = __sdata_start + 0x800);
 
     __ram_start = ORIGIN(RAM);
     __ram_end = ORIGIN(RAM) + LENGTH(RAM);

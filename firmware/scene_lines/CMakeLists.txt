@@ -5,3 +5,5 @@ fixel_firmware(lines_scene BOARD microbit SOURCES lines_scene.cpp SCENES s1_sphe
 if(FIXEL_ARM_CPU STREQUAL "cortex-m0")
   fixel_firmware(lines_scene_mps2 BOARD mps2 SOURCES lines_scene.cpp SCENES s1_sphere)
 endif()
+# The same app as RV32IMC code on QEMU's riscv32 virt, with the micro:bit's arena and settings.
+fixel_firmware(lines_scene BOARD riscv_virt SOURCES lines_scene.cpp SCENES s1_sphere)
