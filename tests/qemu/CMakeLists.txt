@@ -1,8 +1,8 @@
 # QEMU board tests (label qemu). One host program, qemu_check, boots a firmware
-# ELF from the ARM sub-builds (cmake/FixelFirmwareBuilds.cmake) under
-# qemu-system-arm and checks it; each case below is one CTest test with a
-# timeout. A case reports SKIP (exit 77, CTest SKIP_RETURN_CODE: not counted
-# as passed) when qemu-system-arm or the toolchain is missing.
+# ELF from the ARM and RISC-V sub-builds (cmake/FixelFirmwareBuilds.cmake) under
+# qemu-system-arm / qemu-system-riscv32 and checks it; each case below is one
+# CTest test with a timeout. A case reports SKIP (exit 77, CTest
+# SKIP_RETURN_CODE: not counted as passed) when QEMU or the toolchain is missing.
 file(GLOB _qemu_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(qemu_check ${_qemu_srcs})
 target_compile_options(qemu_check PRIVATE ${FIXEL_HOST_FLAGS})
@@ -11,21 +11,30 @@ target_include_directories(qemu_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJ
                            ${PROJECT_SOURCE_DIR}/host_sim)
 target_link_libraries(qemu_check PRIVATE fixel::core fixel::fixel_devsim fixel::fixel_host)
 
-set(_qemu "")
-if(FIXEL_QEMU_ARM)
-  set(_qemu ${FIXEL_QEMU_ARM})
-endif()
-set(_require "")
-if(FIXEL_FIRMWARE)
-  set(_require --require)
-endif()
+# fixel_qemu_inputs(<qemu var> <require var> <program var> <toolchain var>): the QEMU path,
+# "" when the program was not found (the cases then SKIP), and --require when the sub-build's
+# toolchain is there (a missing ELF is then a failure, not a SKIP).
+macro(fixel_qemu_inputs qemu_var require_var program toolchain)
+  set(${qemu_var} "")
+  if(${program})
+    set(${qemu_var} ${${program}})
+  endif()
+  set(${require_var} "")
+  if(${toolchain})
+    set(${require_var} --require)
+  endif()
+endmacro()
+fixel_qemu_inputs(_qemu _require FIXEL_QEMU_ARM FIXEL_FIRMWARE)
 
-# fixel_qemu_test(<name> <case> <cpu> <elf name> [extra args...])
-function(fixel_qemu_test name case cpu elf)
-  set(elf_path "${CMAKE_BINARY_DIR}/arm/${cpu}/bin/${elf}.elf")
-  add_test(NAME qemu.${name}
-           COMMAND qemu_check ${case} --qemu "${_qemu}" --elf ${elf_path} ${_require} ${ARGN})
+# fixel_qemu_add(<name> <case> <qemu> <elf path> <--require or ""> [extra args...])
+function(fixel_qemu_add name case qemu elf require)
+  add_test(NAME qemu.${name} COMMAND qemu_check ${case} --qemu "${qemu}" --elf ${elf} ${require} ${ARGN})
   set_tests_properties(qemu.${name} PROPERTIES LABELS qemu TIMEOUT 60 SKIP_RETURN_CODE 77)
+endfunction()
+
+# fixel_qemu_test(<name> <case> <cpu> <elf name> [extra args...]): an ARM sub-build's ELF.
+function(fixel_qemu_test name case cpu elf)
+  fixel_qemu_add(${name} ${case} "${_qemu}" "${CMAKE_BINARY_DIR}/arm/${cpu}/bin/${elf}.elf" "${_require}" ${ARGN})
 endfunction()
 
 fixel_qemu_test(oled_pattern oled-pattern cortex-m3 oled_pattern)
@@ -57,6 +66,26 @@ fixel_qemu_test(bench_m0_an385 bench cortex-m0 bench --machine mps2-an385 --labe
 fixel_qemu_test(bench_m0_o2_an385 bench cortex-m0-o2 bench --machine mps2-an385 --label M0-O2)
 fixel_qemu_test(bench_m3_an385 bench cortex-m3 bench --machine mps2-an385 --label M3)
 fixel_qemu_test(bench_m4_an386 bench cortex-m4 bench --machine mps2-an386 --label M4)
+
+# RV32IMC on qemu-system-riscv32 -M virt, machine mode without firmware (-bios none), on a
+# CPU without the A, F and D extensions, so that an FPU instruction would trap: the same
+# cases as the Cortex-M boards, from <build>/riscv/<target>/bin/.
+find_program(FIXEL_QEMU_RISCV32 qemu-system-riscv32)
+fixel_qemu_inputs(_qemu_rv _require_rv FIXEL_QEMU_RISCV32 FIXEL_RISCV_FIRMWARE)
+# fixel_qemu_riscv_test(<name> <case> <target> <elf name> [extra args...])
+function(fixel_qemu_riscv_test name case target elf)
+  fixel_qemu_add(${name} ${case} "${_qemu_rv}" "${CMAKE_BINARY_DIR}/riscv/${target}/bin/${elf}.elf" "${_require_rv}"
+                 --machine virt --qemu-args "-bios none -cpu rv32,a=false,f=false,d=false"
+                 --qemu-name qemu-system-riscv32 --qemu-package qemu-system-misc
+                 --toolchain "gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf" ${ARGN})
+endfunction()
+fixel_qemu_riscv_test(rv32imc_icount_virt icount rv32imc icount_check --per-tick 1)
+fixel_qemu_riscv_test(rv32imc_trap_virt fault rv32imc fault_probe)
+# The micro:bit's S1 app (same arena, compact cache, pending list) within the same 16 KiB.
+fixel_qemu_riscv_test(rv32imc_s1_lines_virt lines-scene rv32imc lines_scene --ram-limit 16384)
+fixel_qemu_riscv_test(bench_rv32imc_virt bench rv32imc bench --label RV32IMC-O2)
+fixel_qemu_riscv_test(bench_rv32imc_os_virt bench rv32imc-os bench --label RV32IMC-Os)
+
 # No QEMU: the generated scene constants render exactly like host_sim's own
 # conversion of the same JSON (so the firmware pictures equal fixel-sim's).
 add_test(NAME qemu.scenegen_matches_fixel_sim

@@ -1,6 +1,8 @@
 // See case_util.hpp.
 #include "case_util.hpp"
 
+#include <sstream>
+
 #include "decode.hpp"
 #include "ppm.hpp"
 #include "qemu_process.hpp"
@@ -57,6 +59,9 @@ bool run_to_exit(const Args& a, const std::string& machine, const std::vector<st
   o.machine = machine;
   o.kernel = a.elf;
   o.extra = extra;
+  // --qemu-args "-bios none -cpu ...": more QEMU arguments, split at spaces (RISC-V virt).
+  std::istringstream more(a.get("qemu-args"));
+  for (std::string w; more >> w;) o.extra.push_back(w);
   o.timeout_s = std::stod(a.get("timeout", "30"));
   Process p(o);
   const int st = p.wait_exit();
@@ -69,7 +74,7 @@ bool run_to_exit(const Args& a, const std::string& machine, const std::vector<st
   return true;
 }
 
-bool check_memory(const std::string& out, std::string* why) {
+bool check_memory(const std::string& out, std::string* why, long ram_limit) {
   const size_t p = out.find("FIXEL MEM ");
   if (p == std::string::npos) {
     *why = "no FIXEL MEM report";
@@ -83,6 +88,7 @@ bool check_memory(const std::string& out, std::string* why) {
     return false;
   }
   const long used = data + bss + stack;
+  if (ram_limit > 0) ram = ram_limit;
   const std::string figures = "data=" + std::to_string(data) + " bss=" + std::to_string(bss) +
                               " stack_high_water=" + std::to_string(stack) + " total=" + std::to_string(used) +
                               " of " + std::to_string(ram) + " bytes";

@@ -15,11 +15,13 @@ bool oled_screen(const Args& a, std::vector<uint8_t>* grey, std::string* why, st
 // versatilepb (-m 64): the same for the PL110, decoded to RGB565.
 bool lcd_screen(const Args& a, int width, int height, std::vector<uint16_t>* px, std::string* why,
                 std::string* out = nullptr);
-// Runs the guest to its exit; true if it exits with `want_status`.
+// Runs the guest to its exit; true if it exits with `want_status`. Option --qemu-args adds
+// QEMU arguments (space-separated) after `extra`.
 bool run_to_exit(const Args& a, const std::string& machine, const std::vector<std::string>& extra,
                  int want_status, std::string* out, std::string* why);
-// "FIXEL MEM ..." present and data + bss + stack_used <= ram; puts the figures in *why.
-bool check_memory(const std::string& out, std::string* why);
+// "FIXEL MEM ..." present and data + bss + stack_used <= ram (or <= ram_limit when that is
+// > 0: a smaller budget than the board's RAM); puts the figures in *why.
+bool check_memory(const std::string& out, std::string* why, long ram_limit = 0);
 std::string tail(const std::string& out);
 
 template <class T>

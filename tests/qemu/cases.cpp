@@ -66,11 +66,14 @@ int fault(const Args& a, std::string* why) {
 }
 
 // Each "FIXEL ICOUNT n=.. expected=.. ticks=.. wrapped=.." must satisfy
-// expected <= ticks*40 + 40 (truncation of the last tick) and
-// ticks*40 <= expected + 200 (the call, the counter read: a few dozen
-// instructions), for loops from 2,000 to 8,000,000 instructions.
+// expected <= ticks*K + K (truncation of the last tick) and
+// ticks*K <= expected + 200 (the call, the counter read: a few dozen
+// instructions), for loops from 2,000 to 8,000,000 instructions. K, the
+// instructions per tick, is --per-tick: 40 for SysTick on mps2 (default), 1
+// for RISC-V's instret.
 int icount(const Args& a, std::string* why) {
   std::string out;
+  const long per_tick = std::stol(a.get("per-tick", "40"));
   if (!run_to_exit(a, a.get("machine", "mps2-an385"), {"-icount", "shift=0"}, 0, &out, why)) return 1;
   std::istringstream in(out);
   std::string l;
@@ -84,9 +87,9 @@ int icount(const Args& a, std::string* why) {
       *why = "bad line: " + l;
       return 1;
     }
-    const long measured = ticks * 40;
-    if (wrapped || expected > measured + 40 || measured > expected + 200) {
-      *why = "n=" + std::to_string(n) + ": " + std::to_string(expected) + " instructions expected, SysTick says " +
+    const long measured = ticks * per_tick;
+    if (wrapped || expected > measured + per_tick || measured > expected + 200) {
+      *why = "n=" + std::to_string(n) + ": " + std::to_string(expected) + " instructions expected, the counter says " +
              std::to_string(measured) + (wrapped ? " (wrapped)" : "");
       return 1;
     }
@@ -97,7 +100,7 @@ int icount(const Args& a, std::string* why) {
     *why = "expected 5 ICOUNT lines, got " + std::to_string(n_lines);
     return 1;
   }
-  *why = "instructions expected->measured (40 per SysTick tick):" + summary.str();
+  *why = "instructions expected->measured (" + std::to_string(per_tick) + " per counter tick):" + summary.str();
   return 0;
 }
 

@@ -1,9 +1,11 @@
-// fixel-qemu-check: boots one firmware ELF under qemu-system-arm and checks
-// what it shows or prints. One CTest test per case (tests/qemu/CMakeLists.txt):
-//   qemu_check <case> --qemu <qemu-system-arm> --elf <firmware.elf> [--require] [case options]
-// Exit status: 0 pass, 1 fail, 77 skip (qemu-system-arm or the firmware is
-// absent; CTest's SKIP_RETURN_CODE, never counted as passed). With --require
-// (set when the build has the ARM toolchain) a missing ELF is a failure.
+// fixel-qemu-check: boots one firmware ELF under qemu-system-arm (or
+// qemu-system-riscv32) and checks what it shows or prints. One CTest test per
+// case (tests/qemu/CMakeLists.txt):
+//   qemu_check <case> --qemu <qemu-system-...> --elf <firmware.elf> [--require] [case options]
+// Exit status: 0 pass, 1 fail, 77 skip (QEMU or the firmware is absent;
+// CTest's SKIP_RETURN_CODE, never counted as passed). With --require (set
+// when the build has the toolchain) a missing ELF is a failure. --qemu-name,
+// --qemu-package and --toolchain only word the SKIP message.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -45,7 +47,8 @@ int main(int argc, char** argv) {
   const bool needs_qemu = a.name != "scenegen-matches-fixel-sim" && a.name != "decode-selftest";  // host-only cases
   if (!needs_qemu) {
   } else if (a.qemu.empty() || !std::filesystem::exists(a.qemu)) {
-    std::printf("SKIP %s: qemu-system-arm not found (apt-get install qemu-system-arm)\n", a.name.c_str());
+    const std::string q = a.get("qemu-name", "qemu-system-arm"), pkg = a.get("qemu-package", "qemu-system-arm");
+    std::printf("SKIP %s: %s not found (apt-get install %s)\n", a.name.c_str(), q.c_str(), pkg.c_str());
     return kSkip;
   }
   if (needs_qemu && (a.elf.empty() || !std::filesystem::exists(a.elf))) {
@@ -53,8 +56,8 @@ int main(int argc, char** argv) {
       std::printf("FAIL %s: firmware %s was not built\n", a.name.c_str(), a.elf.c_str());
       return 1;
     }
-    std::printf("SKIP %s: firmware not built (FIXEL_FIRMWARE=OFF, or no toolchain: apt-get install gcc-arm-none-eabi)\n",
-                a.name.c_str());
+    std::printf("SKIP %s: firmware not built (FIXEL_FIRMWARE=OFF, or no toolchain: apt-get install %s)\n",
+                a.name.c_str(), a.get("toolchain", "gcc-arm-none-eabi").c_str());
     return kSkip;
   }
   std::string why;

@@ -202,7 +202,8 @@ int lines_scene(const Args& a, std::string* why) {
     summary += (summary.empty() ? "" : "; ") + name + " identical (" + std::to_string(hf.stats.pixels_covered) + " covered)";
   }
   *why = summary;
-  return check_memory(out, why) ? 0 : 1;
+  // --ram-limit: the micro:bit's 16 KiB budget on a board with more RAM (riscv32 virt).
+  return check_memory(out, why, std::stol(a.get("ram-limit", "0"))) ? 0 : 1;
 }
 
 int bench(const Args& a, std::string* why) {
