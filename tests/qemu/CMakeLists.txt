@@ -81,6 +81,7 @@ function(fixel_qemu_riscv_test name case target elf)
 endfunction()
 fixel_qemu_riscv_test(rv32imc_icount_virt icount rv32imc icount_check --per-tick 1)
 fixel_qemu_riscv_test(rv32imc_trap_virt fault rv32imc fault_probe)
+fixel_qemu_riscv_test(rv32imc_lines_pattern_virt lines-pattern rv32imc lines_pattern)
 # The micro:bit's S1 app (same arena, compact cache, pending list) within the same 16 KiB.
 fixel_qemu_riscv_test(rv32imc_s1_lines_virt lines-scene rv32imc lines_scene --ram-limit 16384)
 fixel_qemu_riscv_test(bench_rv32imc_virt bench rv32imc bench --label RV32IMC-O2)

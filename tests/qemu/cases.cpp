@@ -39,7 +39,7 @@ int lcd_pattern(const Args& a, std::string* why) {
 
 int lines_pattern(const Args& a, std::string* why) {
   std::string out;
-  if (!run_to_exit(a, "microbit", {}, 0, &out, why)) return 1;
+  if (!run_to_exit(a, a.get("machine", "microbit"), {}, 0, &out, why)) return 1;
   std::vector<uint8_t> bytes;
   if (!frame_from_lines(out, "pattern", 240, 240, 2, &bytes, why)) return 1;
   std::vector<uint16_t> got(240 * 240), want(240 * 240);
