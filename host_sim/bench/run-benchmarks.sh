@@ -43,8 +43,14 @@ if [ -n "$QEMU_BUILD" ]; then
   fi
   # The harness (bench.elf of the M0 -Os, M0 -O2, M3 and M4 sub-builds) and the host side
   # that boots it and checks each frame against the host's render (tests/qemu).
+  # And the RV32IMC -O2 / -Os sub-builds where the RISC-V toolchain is there (their bench
+  # tests then run on qemu-system-riscv32 -M virt, counted with instret).
+  rv_targets=""
+  if ninja -C "$QEMU_BUILD" -t targets all 2>/dev/null | grep -q '^fixel_riscv_rv32imc:'; then
+    rv_targets="fixel_riscv_rv32imc fixel_riscv_rv32imc-os"
+  fi
   cmake --build "$QEMU_BUILD" -j "$JOBS" --target qemu_check fixel_arm_cortex-m0 fixel_arm_cortex-m0-o2 \
-    fixel_arm_cortex-m3 fixel_arm_cortex-m4
+    fixel_arm_cortex-m3 fixel_arm_cortex-m4 $rv_targets
   if ! ctest --test-dir "$QEMU_BUILD" -R '^qemu[.]bench_' --no-tests=error -V >"$TMP/qemu.log" 2>&1; then
     tail -n 40 "$TMP/qemu.log"
     echo "run-benchmarks.sh: the QEMU bench tests failed (log above)" >&2

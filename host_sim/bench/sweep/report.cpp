@@ -136,10 +136,12 @@ void qemu_section(std::ostream& o, const fs::path& file) {
          "firmware/README.md; `run-benchmarks.sh BUILD_DIR QEMU_BUILD_DIR` collects them into this file.\n";
     return;
   }
-  o << "\n### Cortex-M (QEMU `-icount shift=0`, firmware bench harness on mps2-an385 / an386)\n\n"
+  o << "\n### Cortex-M and RV32IMC (QEMU `-icount shift=0`, firmware bench harness on mps2-an385 / an386 and "
+       "riscv32 virt)\n\n"
        "S1 at 240 x 240 RGB565, whole frame: instructions per covered pixel (per frame in brackets);\n"
        "each frame's hash and pixel count equal the host's (tests/qemu, case bench). M0 code\n"
-       "runs on the AN385's Cortex-M3 model: QEMU counts instructions, not cycles. gouraud-affine\n"
+       "runs on the AN385's Cortex-M3 model: QEMU counts instructions, not cycles. RV32IMC code runs\n"
+       "on qemu-system-riscv32 -M virt, counted with the instret CSR. gouraud-affine\n"
        "is the Gouraud frame with RenderTarget::affine (screen-linear colours: the same span loop, with\n"
        "a denominator that is constant over each triangle).\n\n| mode |";
   for (const auto& c : cols) o << " " << c.label << " |";
