@@ -1,6 +1,7 @@
 #include "src/cli_app.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
 
 #include "src/commands.hpp"
@@ -31,6 +32,43 @@ Shading shading_from(const std::string& s) {
 void common(const std::string& fmt, const std::string& sh, CommonOptions& o) {
   if (!fmt.empty()) o.format = format_from(fmt);
   if (!sh.empty()) o.shading = shading_from(sh);
+}
+
+// An output path option given as "" would write "/fixed.png" or nothing sensible.
+void not_empty(const std::string& value, const char* option) {
+  if (value.empty()) throw InputError(std::string(option) + ": empty path");
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "unknown subcommand "rendr" (did you mean "render"? subcommands: ...)", or "" when
+// `word` is a subcommand or an option.
+std::string unknown_subcommand(const CLI::App& app, const std::string& word) {
+  if (word.empty() || word[0] == '-') return "";
+  std::string list, best;
+  size_t best_d = 3;  // suggest only within two edits
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    const std::string& name = sub->get_name();
+    if (name == word) return "";
+    list += (list.empty() ? "" : ", ") + name;
+    const size_t d = edit_distance(word, name);
+    if (d < best_d) best_d = d, best = name;
+  }
+  return "unknown subcommand \"" + word + "\" (" +
+         (best.empty() ? "" : "did you mean \"" + best + "\"? ") + "subcommands: " + list + ")";
 }
 
 }  // namespace
@@ -125,6 +163,13 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       "  fixel-sim panel --scene host_sim/scenes/default.json --board lm3s6965evb --out oled.png "
       "--json");
 
+  if (args.size() > 1) {
+    const std::string unknown = unknown_subcommand(app, args[1]);
+    if (!unknown.empty()) {
+      err << "fixel-sim: error: " << unknown << "\n";
+      return 2;
+    }
+  }
   std::vector<std::string> rev(args.rbegin(), args.rend());
   if (!rev.empty()) rev.pop_back();  // argv[0]
   try {
@@ -146,11 +191,13 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
   try {
     if (*render) {
+      not_empty(ro.out, "--out");
       common(fmt, sh, ro);
       ro.renderer = renderer == "float" ? RendererKind::reference : RendererKind::fixed;
       return cmd_render(ro, out);
     }
     if (*compare) {
+      not_empty(co.outdir, "--outdir");
       common(fmt, sh, co);
       return cmd_compare(co, out, err);
     }
@@ -159,7 +206,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       common(fmt, sh, bo);
       return cmd_bench(bo, out, err);
     }
-    if (*panel) return cmd_panel(po, out);
+    if (*panel) {
+      not_empty(po.out, "--out");
+      return cmd_panel(po, out);
+    }
   } catch (const InputError& e) {
     err << "fixel-sim: error: " << e.what() << "\n";
     return 2;

@@ -14,13 +14,75 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Shortest round-trip text of a number or vector, as the scene loader prints values.
+std::string text_of(double v) { return shortest(v); }
+std::string text_of(const Vec3d& v) {
+  return "[" + shortest(v[0]) + ", " + shortest(v[1]) + ", " + shortest(v[2]) + "]";
+}
+
 template <typename T>
 T fixed_or_fail(double v, const std::string& file, const std::string& field) {
   T out{};
   if (!fixel::to_fixed(v, out))
-    throw InputError(
-        located(file, field, "value " + std::to_string(v) + " is outside the core's range"));
+    throw InputError(located(file, field,
+                             "value " + text_of(v) + " is outside the core's Q" +
+                                 std::to_string(31 - T::frac_bits) + "." +
+                                 std::to_string(T::frac_bits) + " range [" +
+                                 text_of(fixel::to_double(T::min())) + ", " +
+                                 text_of(fixel::to_double(T::max())) + "]"));
   return out;
+}
+
+// Q16.16 limits of the core's matrices and eye space: coordinates up to 32767, and model
+// axes at least 2^-8 long. A shorter axis has Q16.16 entries of fewer than 9 significant
+// bits, and the positions and the normal matrix built from them lose precision: a unit
+// sphere filling a 64 px frame, scaled to axes of 2^-8, 2^-9 and 2^-10, is 1, 2 and
+// 4 LSB from the reference (100, 98.7 and 88 % within 1 LSB; compare's bounds are 2 LSB
+// and 99.9 %).
+constexpr double kEyeMax = 32767;
+constexpr double kMinModelAxis = 1.0 / 256;
+// The largest |coordinate| of a Q4.12 mesh position.
+constexpr double kMeshMax = 8;
+
+// The view matrix's translation is the eye in camera axes: it must fit Q16.16.
+void check_view(const ref::Mat4d& view, const Scene& sc) {
+  for (size_t i = 12; i < 15; ++i)
+    if (!(std::fabs(view[i]) <= kEyeMax))
+      throw InputError(located(
+          sc.path, "camera.eye",
+          "value " + text_of(sc.camera.eye) + " puts the origin at " + text_of(view[i]) +
+              " in camera axes; the core's Q16.16 view matrix needs [-32767, 32767]"));
+}
+
+// An object's model axes (transform.scale times the mesh's power-of-two scale) must keep
+// their precision in Q16.16, and the whole object must lie within the core's eye space.
+void check_model(const ref::Mat4d& model, const ref::Mat4d& view, const Object& ob,
+                 double mesh_scale, const std::string& file, size_t i) {
+  const std::string field = "objects[" + std::to_string(i) + "].transform.";
+  for (size_t c = 0; c < 3; ++c) {
+    const double axis = std::fabs(ob.transform.scale[c]) * mesh_scale;
+    if (axis < kMinModelAxis)
+      throw InputError(located(
+          file, field + "scale",
+          "value " + text_of(ob.transform.scale) + " is outside [" +
+              text_of(kMinModelAxis / mesh_scale) + ", " + text_of(kEyeMax / mesh_scale) +
+              "] for this mesh (its Q4.12 copy is scaled by " + text_of(mesh_scale) +
+              "; a model axis shorter than 2^-8 loses precision in Q16.16)"));
+  }
+  ref::Mat4d mv{};  // view * model, column-major (m[col * 4 + row])
+  for (size_t c = 0; c < 4; ++c)
+    for (size_t r = 0; r < 4; ++r)
+      for (size_t k = 0; k < 4; ++k) mv[c * 4 + r] += view[k * 4 + r] * model[c * 4 + k];
+  for (size_t r = 0; r < 3; ++r) {
+    double reach = std::fabs(mv[12 + r]);
+    for (size_t c = 0; c < 3; ++c) reach += kMeshMax * std::fabs(mv[c * 4 + r]);
+    if (!(reach <= kEyeMax))
+      throw InputError(located(
+          file, field + "translate",
+          "value " + text_of(ob.transform.translate) + " puts the object up to " +
+              text_of(std::ceil(reach)) +
+              " from the eye along a camera axis; the core's Q16.16 eye space is [-32767, 32767]"));
+  }
 }
 
 // Column-major double 4x4 -> the core's row-major Q16.16.
@@ -58,14 +120,17 @@ std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat fo
   auto cs = std::make_unique<CoreScene>();
   const ref::Mat4d view = ref::look_at(sc.camera);
 
+  check_view(view, sc);
   fixel::Camera cam;
   cam.view = to_q16(view, file, "camera");
   const double focal = 0.5 * sc.height / std::tan(sc.camera.fov_y_deg * kPi / 360);
   if (!(focal > 0 && focal <= 4096))  // camera.hpp: focal length in (0, 4096] pixels
-    throw InputError(
-        located(file, "camera.fov_deg",
-                "focal length " + std::to_string(focal) +
-                    " px (height / 2 / tan(fov / 2)) is outside the core's (0, 4096]"));
+    throw InputError(located(
+        file, "camera.fov_deg",
+        "value " + text_of(sc.camera.fov_y_deg) + " gives a focal length of " + text_of(focal) +
+            " px (height / 2 / tan(fov / 2)); the core needs at most 4096 px: fov_deg in [" +
+            text_of(360 / kPi * std::atan(0.5 * sc.height / 4096)) + ", 170] at height " +
+            std::to_string(sc.height)));
   cam.focal_px = fixed_or_fail<fixel::Q16_16>(
       0.5 * sc.height / std::tan(sc.camera.fov_y_deg * kPi / 360), file, "camera.fov_deg");
   cam.near_plane = fixed_or_fail<fixel::Q16_16>(sc.camera.near_plane, file, "camera.near");
@@ -132,6 +197,7 @@ std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat fo
     Transform t = ob.transform;  // the mesh's power-of-two scale goes into the model matrix
     const double s = std::ldexp(1.0, cm.scale_log2);
     for (auto& v : t.scale) v *= s;
+    check_model(ref::model_matrix(t), view, ob, s, file, i);
     fixel::SceneObject so;
     so.mesh = &cs->meshes.back();
     so.model = to_q16(ref::model_matrix(t), file, "objects[" + std::to_string(i) + "].transform");

@@ -17,6 +17,13 @@ class InputError : public std::runtime_error {
 // "file: field: what" with empty parts left out.
 std::string located(const std::string& file, const std::string& field, const std::string& what);
 
+// What a non-regular file is, from stat's st_mode: "is a directory", "is a fifo",
+// "is a character device", "is a block device", "is a socket", "is not a regular file".
+std::string file_kind(unsigned mode);
+
+// The shortest decimal text that reads back as exactly v ("0.0009765625", "33000", "1e-06").
+std::string shortest(double v);
+
 // "file:line: what".
 std::string located_line(const std::string& file, long line, const std::string& what);
 

@@ -17,11 +17,45 @@
 namespace fixel::host {
 namespace {
 
+// True when `tok` is a plain decimal number, the only form tinyobjloader's parser reads
+// the way strtod does: [+-] digits [. digits] [e|E [+-] digits], or [+-] . digits [...].
+// strtod also takes hex ("0x1" = 1, which tinyobjloader reads as 0), "inf" and "nan".
+bool is_decimal(const std::string& tok) {
+  size_t i = 0;
+  auto digits = [&] {
+    const size_t from = i;
+    while (i < tok.size() && tok[i] >= '0' && tok[i] <= '9') ++i;
+    return i > from;
+  };
+  if (i < tok.size() && (tok[i] == '+' || tok[i] == '-')) ++i;
+  const bool whole = digits();
+  bool frac = false;
+  if (i < tok.size() && tok[i] == '.') {
+    ++i;
+    frac = digits();
+  }
+  if (!whole && !frac) return false;
+  if (i < tok.size() && (tok[i] == 'e' || tok[i] == 'E')) {
+    ++i;
+    if (i < tok.size() && (tok[i] == '+' || tok[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == tok.size();
+}
+
 bool parse_finite(const std::string& tok, double& out) {
-  const char* s = tok.c_str();
-  char* end = nullptr;
-  out = std::strtod(s, &end);
-  return end != s && *end == '\0' && std::isfinite(out);
+  out = std::strtod(tok.c_str(), nullptr);
+  return std::isfinite(out);
+}
+
+// The line (1-based) of the first CR that is not followed by LF, or 0.
+long first_lone_cr(std::istream& f) {
+  long line = 1;
+  for (int c; (c = f.get()) != EOF;) {
+    if (c == '\n') ++line;
+    if (c == '\r' && f.peek() != '\n') return line;
+  }
+  return 0;
 }
 
 // Resolves one OBJ index (1-based, or negative = relative to the count so far).
@@ -38,6 +72,13 @@ bool check_index(const std::string& tok, long so_far, long total, long& resolved
 void validate_obj(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw InputError(path + ": cannot open mesh file");
+  // getline splits on LF only: a CR-only file would be one long line.
+  if (const long cr = first_lone_cr(f))
+    throw InputError(located_line(path, cr,
+                                  "line ends are CR only (classic Mac OS); convert the file to LF "
+                                  "or CRLF line ends"));
+  f.clear();
+  f.seekg(0);
   std::string line;
   long nv = 0, nt = 0, nn = 0;
   // First pass: totals, so that absolute indices may refer forward as most loaders allow.
@@ -64,6 +105,8 @@ void validate_obj(const std::string& path) {
       int count = 0;
       while (ls >> tok) {
         double d;
+        if (!is_decimal(tok) && tok != "nan" && tok != "inf" && tok != "-inf")
+          fail("\"" + tok + "\" is not a decimal number (as tinyobjloader reads them: [+-]digits[.digits][e[+-]digits])");
         if (!parse_finite(tok, d)) fail("\"" + tok + "\" is not a finite number");
         ++count;
       }

@@ -2,7 +2,11 @@
 // naming the file and the JSON field path ("objects[2].material.n"), or the
 // line and column of a syntax error. Unknown fields are errors, so that a typo
 // never silently falls back to a default.
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -10,6 +14,7 @@
 #include <sstream>
 
 #include "src/errors.hpp"
+#include "src/json_check.hpp"
 #include "src/scene.hpp"
 
 namespace fixel::host {
@@ -35,6 +40,15 @@ const char* type_name(const json& j) {
       return "a number";
   }
 }
+
+constexpr double kBig =
+    1e6;  // coordinates beyond this are refused: the core's range is far smaller
+
+// The core's Q16.16 (attenuation, matrices) holds steps of 2^-16 up to 32767.99998. A
+// non-zero value must be at least 2^-10 there: rounding then changes it by at most
+// 2^-17 / 2^-10 = 1/128 (2 LSB of 8 bits at full scale, compare's bound), never to zero.
+constexpr double kQ16Max = 32767;
+constexpr double kQ16MinNonZero = 1.0 / 1024;
 
 // A JSON value with its path in the document, for error messages.
 class Node {
@@ -65,23 +79,30 @@ class Node {
   Node operator[](const char* key) const { return Node(j_.at(key), child_path(key), file_); }
   Node at(size_t i) const { return Node(j_.at(i), path_ + "[" + std::to_string(i) + "]", file_); }
 
+  // The value as written in the file (nlohmann prints numbers round-trip exact).
+  std::string text() const { return j_.dump(); }
+  [[noreturn]] void fail_range(double lo, double hi, const std::string& more = "") const {
+    std::ostringstream os;
+    os << "value " << text() << " is outside [" << lo << ", " << hi << "]" << more;
+    fail(os.str());
+  }
   double number(double lo, double hi) const {
     if (!j_.is_number()) fail(std::string("expected a number, got ") + type_name(j_));
     const double v = j_.get<double>();
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      std::ostringstream os;
-      os << "value " << v << " is outside [" << lo << ", " << hi << "]";
-      fail(os.str());
-    }
+    if (!std::isfinite(v) || v < lo || v > hi) fail_range(lo, hi);
     return v;
   }
   int integer(long lo, long hi) const {
     if (!j_.is_number_integer()) fail(std::string("expected an integer, got ") + type_name(j_));
-    const long long v = j_.get<long long>();
-    if (v < lo || v > hi)
-      fail("value " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
-           std::to_string(hi) + "]");
-    return static_cast<int>(v);
+    // Unsigned beyond INT64_MAX would wrap in get<long long>(): compare as written.
+    const bool in = j_.is_number_unsigned()
+                        ? j_.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi) &&
+                              j_.get<std::uint64_t>() >= static_cast<std::uint64_t>(lo < 0 ? 0 : lo)
+                        : j_.get<long long>() >= lo && j_.get<long long>() <= hi;
+    if (!in)
+      fail("value " + text() + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+           "]");
+    return static_cast<int>(j_.get<long long>());
   }
   bool boolean() const {
     if (!j_.is_boolean()) fail(std::string("expected true or false, got ") + type_name(j_));
@@ -95,6 +116,19 @@ class Node {
     if (!j_.is_array() || j_.size() != 3)
       fail(std::string("expected an array of 3 numbers, got ") + type_name(j_));
     return {at(0).number(lo, hi), at(1).number(lo, hi), at(2).number(lo, hi)};
+  }
+  // A direction: a non-zero vector, returned with unit length. Normalised by its largest
+  // component first, so that neither tiny (1e-200, denormal) nor large components lose
+  // the direction to underflow in the squares; both renderers then get the same unit vector.
+  Vec3d direction() const {
+    const Vec3d v = vec3(-kBig, kBig);
+    const double big = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+    if (big == 0)
+      fail("value " + text() + " is a zero vector; a direction needs components in [" +
+           shortest(-kBig) + ", " + shortest(kBig) + "], not all zero");
+    const Vec3d u{v[0] / big, v[1] / big, v[2] / big};
+    const double l = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    return {u[0] / l, u[1] / l, u[2] / l};
   }
   // A colour: [r, g, b] or one number for grey.
   Rgbd colour(double lo, double hi) const {
@@ -126,19 +160,13 @@ class Node {
   const std::string& file_;
 };
 
-constexpr double kBig =
-    1e6;  // coordinates beyond this are refused: the core's range is far smaller
-
-void check_nonzero(const Node& n, const Vec3d& v) {
-  if (v[0] == 0 && v[1] == 0 && v[2] == 0) n.fail("vector must not be zero");
-}
 
 Camera parse_camera(const Node& n) {
   n.require_object({"eye", "target", "up", "fov_deg", "near", "far"});
   Camera c;
   if (n.has("eye")) c.eye = n["eye"].vec3(-kBig, kBig);
   if (n.has("target")) c.target = n["target"].vec3(-kBig, kBig);
-  if (n.has("up")) c.up = n["up"].vec3(-kBig, kBig);
+  if (n.has("up")) c.up = n["up"].direction();
   if (n.has("fov_deg")) c.fov_y_deg = n["fov_deg"].number(1, 170);
   // The core's camera ranges (camera.hpp): 1/1024 <= near < far <= 32767, far/near <= 2^20.
   if (n.has("near")) c.near_plane = n["near"].number(1.0 / 1024, 32767);
@@ -146,12 +174,26 @@ Camera parse_camera(const Node& n) {
   if (c.far_plane <= c.near_plane) n.fail("far must be greater than near");
   if (c.far_plane > c.near_plane * 1048576) n.fail("far / near must not exceed 2^20");
   const Vec3d d{c.target[0] - c.eye[0], c.target[1] - c.eye[1], c.target[2] - c.eye[2]};
-  if (d[0] == 0 && d[1] == 0 && d[2] == 0) n.fail("eye and target must differ");
-  const Vec3d x{d[1] * c.up[2] - d[2] * c.up[1], d[2] * c.up[0] - d[0] * c.up[2],
-                d[0] * c.up[1] - d[1] * c.up[0]};
-  if (std::hypot(x[0], x[1], x[2]) <
-      1e-9 * std::hypot(d[0], d[1], d[2]) * std::hypot(c.up[0], c.up[1], c.up[2]))
-    n.fail("up must not be parallel to the view direction");
+  // The view direction is normalised in double (both renderers' look_at); 2^-16, the
+  // core's Q16.16 step, keeps it far from underflow.
+  const double dl = std::hypot(d[0], d[1], d[2]);
+  if (dl == 0) n.fail("eye and target must differ");
+  if (!(dl >= 1.0 / 65536)) {
+    const Node t = n.has("target") ? n["target"] : n;
+    t.fail("value " + (n.has("target") ? t.text() : std::string("[0,0,0]")) +
+           " is closer to the eye than 2^-16 (the view direction needs |target - eye| in [" +
+           shortest(1.0 / 65536) + ", 2e6])");
+  }
+  // up is a unit vector (direction()); the angle between it and the view direction must
+  // keep the camera's right axis (up x view) well defined: sin > 1e-9.
+  const Vec3d f{d[0] / dl, d[1] / dl, d[2] / dl};
+  const Vec3d x{f[1] * c.up[2] - f[2] * c.up[1], f[2] * c.up[0] - f[0] * c.up[2],
+                f[0] * c.up[1] - f[1] * c.up[0]};
+  if (std::hypot(x[0], x[1], x[2]) <= 1e-9) {
+    const Node u = n.has("up") ? n["up"] : n;
+    u.fail("value " + (n.has("up") ? u.text() : std::string("[0,1,0]")) +
+           " is parallel to the view direction (the angle between them must be in [1e-9, pi - 1e-9] rad)");
+  }
   return c;
 }
 
@@ -177,17 +219,21 @@ Light parse_light(const Node& n) {
   if (n.has("intensity")) l.intensity = n["intensity"].colour(0, 16);
   if (l.type != LightType::point) {
     if (!n.has("direction")) n.fail("missing field \"direction\"");
-    l.direction = n["direction"].vec3(-kBig, kBig);
-    check_nonzero(n["direction"], l.direction);
+    l.direction = n["direction"].direction();
   }
   if (l.type != LightType::directional) {
     if (!n.has("position")) n.fail("missing field \"position\"");
     l.position = n["position"].vec3(-kBig, kBig);
     if (n.has("attenuation")) {
       const Node a = n["attenuation"];
-      const Vec3d k = a.vec3(0, kBig);
+      const Vec3d k = a.vec3(0, kQ16Max);
       if (k[0] == 0 && k[1] == 0 && k[2] == 0)
         a.fail("attenuation [kc, kl, kq] must not be all zero");
+      for (size_t i = 0; i < 3; ++i)
+        if (k[i] != 0 && k[i] < kQ16MinNonZero)
+          a.fail("value " + a.at(i).text() + " is outside the core's Q16.16 range for kc, kl, kq: 0 or [" +
+                 shortest(kQ16MinNonZero) + ", " + shortest(kQ16Max) +
+                 "] (smaller rounds by more than 1/128, or to zero)");
       l.kc = k[0], l.kl = k[1], l.kq = k[2];
     }
   }
@@ -233,6 +279,13 @@ MeshSpec parse_mesh(const Node& n, const std::filesystem::path& base) {
     if (n.has("segments")) m.segments = n["segments"].integer(3, maxd);
     if (n.has("rings")) m.rings = n["rings"].integer(3, maxd);
     if (n.has("minor_radius")) m.minor_radius = n["minor_radius"].number(1e-3, kBig);
+    if (n.has("radius")) m.radius = n["radius"].number(1e-3, kBig);
+    // The mesh is stored in Q4.12 scaled to its largest extent: a feature smaller than
+    // 1/1024 of it would be a few Q4.12 steps (the tube collapses).
+    const double big = m.radius;
+    if (m.minor_radius < big / 1024)
+      n[n.has("minor_radius") ? "minor_radius" : "radius"].fail_range(
+          big / 1024, kBig, " (the tube at least 1/1024 of the torus's size, for Q4.12)");
   } else if (m.kind == "cube" || m.kind == "plane") {
     n.require_object({"type", "size", "segments"});
     m.segments = 1;
@@ -243,6 +296,16 @@ MeshSpec parse_mesh(const Node& n, const std::filesystem::path& base) {
     m.segments = 32;
     if (n.has("segments")) m.segments = n["segments"].integer(3, maxd);
     if (n.has("height")) m.height = n["height"].number(1e-3, kBig);
+    if (n.has("radius")) m.radius = n["radius"].number(1e-3, kBig);
+    // Q4.12 after scaling to the largest extent: radius and height within 1/1024 of each other.
+    const double big = std::max(m.radius, m.height / 2);
+    const char* small = m.radius < m.height / 2 ? "radius" : "height";
+    if (std::min(m.radius, m.height / 2) < big / 1024) {
+      const double lo = std::string(small) == "radius" ? big / 1024 : big / 512;
+      if (n.has(small))
+        n[small].fail_range(lo, kBig, " (radius and height / 2 within a factor of 1024, for Q4.12)");
+      n.fail("radius and height / 2 must be within a factor of 1024 (Q4.12)");
+    }
     if (n.has("caps")) m.caps = n["caps"].boolean();
   } else if (m.kind == "obj") {
     n.require_object({"type", "file"});
@@ -251,8 +314,9 @@ MeshSpec parse_mesh(const Node& n, const std::filesystem::path& base) {
     std::filesystem::path p = f.string();
     if (p.empty()) f.fail("empty file name");
     if (p.is_relative()) p = base / p;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(p, ec)) f.fail("mesh file not found: " + p.string());
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0) f.fail("mesh file not found: " + p.string());
+    if (!S_ISREG(st.st_mode)) f.fail(p.string() + ": " + file_kind(st.st_mode) + ", not a mesh file");
     m.file = p.string();
   } else {
     n["type"].fail("unknown mesh type \"" + m.kind +
@@ -278,6 +342,8 @@ Transform parse_transform(const Node& n) {
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& path) {
+  // The depth limit before the parser allocates anything; duplicates once the text parses.
+  const std::string duplicate = check_json_structure(text, path);
   json doc;
   try {
     doc = json::parse(text);
@@ -299,6 +365,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   } catch (const json::exception& e) {  // e.g. out_of_range 406: a number too large for a double
     throw InputError(path + ": JSON error: " + e.what());
   }
+  if (!duplicate.empty()) throw InputError(duplicate);
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   const Node root(doc, "", path);
   root.require_object(
@@ -375,9 +442,11 @@ Scene parse_scene(const std::string& text, const std::string& path) {
 }
 
 Scene load_scene(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": scene file not found");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(path + ": " + file_kind(st.st_mode) + ", not a scene file");
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path + ": scene file not found");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size > (16u << 20))
     throw InputError(path + ": scene file unreadable or larger than 16 MiB");

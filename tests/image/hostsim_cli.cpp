@@ -184,3 +184,17 @@ TEST_CASE("panel: every board's simulated glass shows exactly the direct render"
   }
   fs::remove_all(out);
 }
+
+TEST_CASE("an unknown subcommand suggests the nearest one") {
+  Run r = cli({"rendr", "--scene", "x.json"});
+  CHECK(r.rc == 2);
+  CHECK(lines(r.err) == 1);
+  CHECK(r.err.find("unknown subcommand \"rendr\" (did you mean \"render\"?") != std::string::npos);
+  r = cli({"compar"});
+  CHECK(r.err.find("did you mean \"compare\"?") != std::string::npos);
+  r = cli({"frobnicate"});
+  CHECK(r.rc == 2);
+  CHECK(r.err.find("unknown subcommand \"frobnicate\"") != std::string::npos);
+  CHECK(r.err.find("did you mean") == std::string::npos);  // nothing is near
+  CHECK(r.err.find("render, compare, accuracy, bench, panel") != std::string::npos);
+}

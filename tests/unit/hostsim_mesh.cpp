@@ -137,3 +137,30 @@ TEST_CASE("core mesh conversion uses the Q4.12 range and dequantises exactly") {
     }
   CHECK(c.view().triangle_count == s.triangle_count());
 }
+
+TEST_CASE("OBJ: the validator and the parser agree on numbers") {
+  // strtod reads these as numbers; tinyobjloader reads "0x1" as 0 and "1e" or "inf" otherwise.
+  for (const char* bad : {"0x1", "0X1p3", "1e", "1.5f", "+", ".", "1..2", "0x"}) {
+    INFO(bad);
+    CHECK(obj_error(std::string("v 0 0 0\nv ") + bad + " 0 0\nv 0 1 0\nf 1 2 3\n")
+              .find(std::string(":2: \"") + bad + "\" is not a decimal number") != std::string::npos);
+  }
+  // What both read alike is accepted with the same value.
+  const std::string p = write_tmp("nums.obj", "v -.5 +1. 2e-1\nv 1E+0 0 0\nv 0 1 0\nf 1 2 3\n");
+  const Mesh m = load_obj(p);
+  std::remove(p.c_str());
+  REQUIRE(m.positions.size() == 3);
+  CHECK(m.positions[0][0] == Approx(-0.5));
+  CHECK(m.positions[0][1] == Approx(1.0));
+  CHECK(m.positions[0][2] == Approx(0.2));
+  CHECK(m.positions[1][0] == Approx(1.0));
+}
+
+TEST_CASE("OBJ: CR-only line ends get a message that says so") {
+  CHECK(obj_error("v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r")
+            .find(":1: line ends are CR only (classic Mac OS)") != std::string::npos);
+  // CRLF is fine.
+  const std::string p = write_tmp("crlf.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n");
+  CHECK(load_obj(p).triangle_count() == 1);
+  std::remove(p.c_str());
+}

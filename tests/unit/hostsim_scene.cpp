@@ -1,5 +1,9 @@
 // Scene JSON loader: a full scene round-trips into the struct, defaults apply,
-// and every kind of bad input names the field.
+// and every kind of bad input names the field. The JSON layer: duplicate keys are
+// errors (with the key and its line), integers past 64 bits are reported as written,
+// deep nesting is refused quickly by a depth limit, and a scene path that is a
+// directory or a device says so.
+#include <chrono>
 #include <random>
 #include <string>
 
@@ -30,6 +34,20 @@ const char* kScene = R"({
       "material": "red", "shading": "gouraud", "cull": false }
   ]
 })";
+
+// The rest of a minimal valid scene, after the fields a case sets.
+const char* kTail = R"(
+  "materials": { "m": { "kd": 0.7 } },
+  "objects": [ { "mesh": { "type": "sphere" }, "material": "m" } ] })";
+
+std::string load_error(const std::string& path) {
+  try {
+    load_scene(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 std::string error_of(const std::string& text) {
   try {
@@ -147,4 +165,43 @@ TEST_CASE("mutated scenes either load or fail with InputError, nothing else") {
   }
   CHECK(rejected > 1000);
   CHECK(parsed + rejected == 2000);
+}
+
+TEST_CASE("a duplicate key is an error naming the key and its line") {
+  const std::string e = error_of(std::string("{\n  \"output\": { \"width\": 48,\n   \"width\": 16 },") + kTail);
+  CHECK(e.find("t.json:3: output.width: duplicate key \"width\"") != std::string::npos);
+  CHECK(e.find("line 2") != std::string::npos);  // where the first one is
+  // Also in arrays of objects, and keys written with escapes are the same key.
+  const std::string l = error_of(std::string(R"({ "lights": [ { "type": "point", "typ\u0065": "spot" } ],)") + kTail);
+  CHECK(l.find("t.json:1: lights[0].type: duplicate key \"type\"") != std::string::npos);
+  // The same key in two different objects is fine.
+  CHECK(error_of(std::string(R"({ "output": { "width": 8 }, "camera": { "eye": [0, 0, 3] }, "background": 0,)") + kTail) == "");
+  CHECK(error_of(std::string(R"({ "lights": [ { "type": "point", "position": [0, 1, 0] }, { "type": "point", "position": [1, 0, 0] } ],)") + kTail) == "");
+}
+
+TEST_CASE("an integer past 64 bits is reported as written") {
+  CHECK(error_of(std::string(R"({ "output": { "width": 18446744073709551615 },)") + kTail)
+            .find("output.width: value 18446744073709551615 is outside [1, 1920]") != std::string::npos);
+  CHECK(error_of(std::string(R"({ "output": { "width": 9223372036854775808 },)") + kTail)
+            .find("value 9223372036854775808 is outside") != std::string::npos);
+  CHECK(error_of(std::string(R"({ "lights": [ { "type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "exponent": -9223372036854775808 } ],)") + kTail)
+            .find("value -9223372036854775808 is outside [0, 128]") != std::string::npos);
+}
+
+TEST_CASE("deep nesting is refused quickly by a depth limit") {
+  const std::string deep(16u << 20, '[');
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string e = error_of(deep);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(e.find("t.json:1:65: nesting deeper than 64 levels") != std::string::npos);
+  CHECK(s < 2.0);  // was up to 15 s and 623 MB
+  std::string ok = "{ \"output\": ";
+  for (int i = 0; i < 60; ++i) ok += "[";
+  CHECK(error_of(ok).find("nesting deeper") == std::string::npos);
+}
+
+TEST_CASE("a directory or a device given as the scene says so") {
+  CHECK(load_error("/tmp").find("/tmp: is a directory, not a scene file") != std::string::npos);
+  CHECK(load_error("/dev/null").find("/dev/null: is a character device, not a scene file") != std::string::npos);
+  CHECK(load_error("/no/such/scene.json").find("/no/such/scene.json: scene file not found") != std::string::npos);
 }
