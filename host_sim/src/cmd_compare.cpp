@@ -117,6 +117,7 @@ bool low_depth(PixelFormat f) {
 
 int cmd_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
   // Validate every scene first: a bad one fails the sweep before any output exists.
+  const std::vector<std::string> folders = sweep_folder_names(o.scenes);
   std::vector<LoadedScene> scenes;
   for (const auto& p : o.scenes) {
     scenes.push_back(load_scene_and_meshes(p));
@@ -153,16 +154,16 @@ int cmd_compare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
         report(o.scenes[i], ls.scene, st, fx, qf ? &*qf : nullptr, qr ? &*qr : nullptr, own_diff);
     if (o.write_files) {
       std::string dir = o.outdir;
-      if (scenes.size() > 1) dir += "/" + std::filesystem::path(o.scenes[i]).stem().string();
-      make_dirs(dir);
+      if (scenes.size() > 1) dir += "/" + folders[i];
+      files.make_dirs(dir);
       const Image diff =
           diff_heat_map(fx.rgb, rf.rgb, fx.coverage, rf.coverage, font ? &*font : nullptr);
-      write_png(files.stage(dir + "/fixed.png"), fx.rgb);
-      write_png(files.stage(dir + "/float.png"), rf.rgb);
-      write_png(files.stage(dir + "/diff.png"), diff);
+      files.write_png(dir + "/fixed.png", fx.rgb);
+      files.write_png(dir + "/float.png", rf.rgb);
+      files.write_png(dir + "/diff.png", diff);
       const Image bare = diff_heat_map(fx.rgb, rf.rgb, fx.coverage, rf.coverage, nullptr, false);
-      write_png(files.stage(dir + "/sheet.png"),
-                make_sheet(fx.rgb, rf.rgb, bare, rep.sheet_lines, font ? &*font : nullptr));
+      files.write_png(dir + "/sheet.png",
+                      make_sheet(fx.rgb, rf.rgb, bare, rep.sheet_lines, font ? &*font : nullptr));
       files.write_text(dir + "/report.txt", rep.text);
       files.write_text(dir + "/report.json", rep.json.dump(2) + "\n");
       rep.text +=

@@ -102,7 +102,7 @@ int cmd_panel(const PanelOptions& o, std::ostream& out) {
   const std::uint64_t frame_bytes = std::uint64_t(line_bytes(f, panel.width())) * panel.height();
 
   OutputFiles files;
-  write_png(files.stage(o.out), glass);
+  files.write_png(o.out, glass);
   files.commit();
   if (o.json) {
     nlohmann::ordered_json j;

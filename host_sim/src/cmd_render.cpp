@@ -11,7 +11,7 @@ int cmd_render(const RenderOptions& o, std::ostream& out) {
   apply_overrides(ls, o);
   const RenderOutput r = render_with(o.renderer, ls, ls.scene.format);
   OutputFiles files;
-  write_png(files.stage(o.out), r.rgb);
+  files.write_png(o.out, r.rgb);
   files.commit();
   if (o.json) {
     nlohmann::ordered_json j;

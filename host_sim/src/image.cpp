@@ -2,7 +2,9 @@
 
 #include <png.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
@@ -41,14 +43,15 @@ void Image::fill_rect(int x0, int y0, int w, int h, Rgb8 c) {
 }
 
 namespace {
-struct FileCloser {
-  void operator()(FILE* f) const { std::fclose(f); }
-};
+void append_bytes(png_structp png, png_bytep data, png_size_t n) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + n);
+}
+void no_flush(png_structp) {}
 }  // namespace
 
-void write_png(const std::string& path, const Image& img) {
-  std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "wb"));
-  if (!f) throw std::runtime_error("cannot open " + path + " for writing");
+std::vector<std::uint8_t> encode_png(const Image& img) {
+  std::vector<std::uint8_t> out;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
@@ -58,9 +61,9 @@ void write_png(const std::string& path, const Image& img) {
   std::vector<png_bytep> rows(static_cast<size_t>(img.height));
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw std::runtime_error("libpng: cannot write " + path);
+    throw std::runtime_error("libpng: cannot encode the image");
   }
-  png_init_io(png, f.get());
+  png_set_write_fn(png, &out, append_bytes, no_flush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
                8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
@@ -73,7 +76,18 @@ void write_png(const std::string& path, const Image& img) {
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(f.get()) != 0) throw std::runtime_error("cannot write " + path);
+  return out;
+}
+
+void write_png(const std::string& path, const Image& img) {
+  const std::vector<std::uint8_t> bytes = encode_png(img);
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  const int err = errno;
+  // fclose flushes: a full disk often shows only here.
+  if (std::fclose(f) != 0 || !wrote)
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(wrote ? errno : err));
 }
 
 Image read_png(const std::string& path) {

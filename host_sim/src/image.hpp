@@ -41,7 +41,10 @@ struct Image {
 // Throws InputError if w x h is outside [1, kMaxImageSide] or above kMaxImagePixels.
 void check_image_size(long w, long h, const std::string& what);
 
-// Writes an 8-bit RGB PNG to `path` (throws std::runtime_error on failure).
+// The 8-bit RGB PNG file of `img`, in memory.
+std::vector<std::uint8_t> encode_png(const Image& img);
+// Writes an 8-bit RGB PNG to `path` (throws std::runtime_error naming path and the
+// reason). Commands write through OutputFiles instead (all-or-nothing, safe targets).
 void write_png(const std::string& path, const Image& img);
 // Reads any PNG libpng understands as 8-bit RGB (throws InputError).
 Image read_png(const std::string& path);
