@@ -47,3 +47,9 @@ foreach(label unit accuracy image driver qemu fuzz)
       PROPERTIES LABELS ${label} TIMEOUT 300)
   endforeach()
 endforeach()
+
+# fixel-show's command line is tested on the built program itself.
+if(TARGET test_driver_show_cli AND TARGET fixel-show)
+  add_dependencies(test_driver_show_cli fixel-show)
+  target_compile_definitions(test_driver_show_cli PRIVATE FIXEL_SHOW_EXE="$<TARGET_FILE:fixel-show>")
+endif()

@@ -4,6 +4,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <vector>
+
+#include "fixel/display/dcs_panel.hpp"
 
 namespace fixel::boards {
 
@@ -54,6 +57,89 @@ void pair(const Ctx& c, const json& o, const std::string& where, const char* key
   if (x < 0 || y < 0 || x > 4096 || y > 4096) c.fail(where + "." + key, "outside 0..4096");
   a = static_cast<uint16_t>(x);
   b = static_cast<uint16_t>(y);
+}
+
+// What each panel driver honours (core/include/fixel/display/ and the host panels in
+// boards/gud, boards/fbdev): rotations, pixel formats, and the size and window offset
+// at a rotation. A board field outside these would be ignored by the driver (an
+// SSD1306 at rotation 1 drawn at rotation 0, mono1 sent as RGB565), so it is refused.
+struct PanelCaps {
+  const char* name;
+  unsigned rotations;  // bit r set: rotation r is supported
+  std::vector<const char*> formats;
+  // Size and offset at a rotation; any_size: the device decides (0 = whole screen for fbdev).
+  uint16_t w, h;
+  bool any_size = false;
+  const display::DcsPanelDesc* dcs = nullptr;  // DCS: size and offset from the driver
+};
+
+const std::vector<PanelCaps>& panel_caps() {
+  static const std::vector<PanelCaps> caps = [] {
+    std::vector<PanelCaps> v;
+    for (const char* n : {"st7789-240x240", "st7789-240x320", "ili9341-240x320", "st7735-128x160", "gc9a01-240x240"})
+      v.push_back({n, 0xF, {"rgb565_be", "rgb666"}, 0, 0, false, display::find_dcs_panel(n)});
+    v.push_back({"ssd1351-128x128", 0xF, {"rgb565_be"}, 128, 128});
+    v.push_back({"ssd1306-128x64", 0x5, {"mono1"}, 128, 64});   // the controller cannot swap axes
+    v.push_back({"ssd1306-128x32", 0x5, {"mono1"}, 128, 32});
+    v.push_back({"ssd0323", 0x1, {"grey4"}, 128, 64});           // rotation 0, as QEMU models it
+    v.push_back({"gud", 0x1, {"rgb565_le", "xrgb8888"}, 0, 0, true});
+    v.push_back({"fbdev", 0x1, {"native"}, 0, 0, true});
+    // Firmware-only (transport mcu-*): the QEMU boards' fixed outputs.
+    v.push_back({"pl110", 0x1, {"rgb565_le"}, 320, 240});
+    v.push_back({"lines", 0x1, {"rgb565_be"}, 0, 0, true});
+    v.push_back({"none", 0x1, {"rgb565_be"}, 0, 0, true});
+    return v;
+  }();
+  return caps;
+}
+
+std::string pair_text(unsigned a, unsigned b) { return "[" + std::to_string(a) + ", " + std::to_string(b) + "]"; }
+
+// Refuses what the panel's driver cannot honour, naming the board's field.
+void check_caps(const Ctx& c, const std::string& w, const BoardDesc& d) {
+  const PanelCaps* pc = nullptr;
+  std::string known;
+  for (const auto& p : panel_caps()) {
+    if (d.panel == p.name) pc = &p;
+    known += std::string(known.empty() ? "" : ", ") + p.name;
+  }
+  if (!pc) c.fail(w + ".panel", "unknown panel '" + d.panel + "' (known: " + known + ")");
+  if (!(pc->rotations >> d.rotation & 1u)) {
+    std::string list;
+    for (unsigned r = 0; r < 4; ++r)
+      if (pc->rotations >> r & 1u) list += (list.empty() ? "" : ", ") + std::to_string(r);
+    c.fail(w + ".rotation", std::to_string(d.rotation) + " is not supported by panel " + d.panel + " (supported: " + list + ")");
+  }
+  PixelFormat pf{};
+  const std::string fmt = d.format == "native" || !parse_pixel_format(d.format.c_str(), pf) ? d.format : pixel_format_name(pf);
+  bool fmt_ok = false;
+  std::string flist;
+  for (const char* f : pc->formats) {
+    fmt_ok = fmt_ok || fmt == f;
+    flist += std::string(flist.empty() ? "" : ", ") + f;
+  }
+  if (!fmt_ok) c.fail(w + ".format", d.format + " is not supported by panel " + d.panel + " (supported: " + flist + ")");
+  uint16_t want_w = pc->w, want_h = pc->h, want_x = 0, want_y = 0;
+  if (pc->dcs) {
+    struct Null final : display::Bus {
+      void write(display::Dc, display::Rate, const uint8_t*, size_t) override {}
+      void set_reset(bool) override {}
+      void delay_us(uint32_t) override {}
+    } null;
+    const display::DcsPanel p(null, *pc->dcs, d.rotation, pf);
+    want_w = p.width(), want_h = p.height(), want_x = p.x_offset(), want_y = p.y_offset();
+  } else if ((d.rotation & 1u) != 0) {
+    std::swap(want_w, want_h);
+  }
+  const std::string at = " of panel " + d.panel + " at rotation " + std::to_string(d.rotation) + ": ";
+  if (pc->any_size) {
+    if (d.panel != "fbdev" && (d.width == 0 || d.height == 0))
+      c.fail(w + ".size", pair_text(d.width, d.height) + " is empty (panel " + d.panel + " needs a width and a height)");
+  } else if (d.width != want_w || d.height != want_h) {
+    c.fail(w + ".size", pair_text(d.width, d.height) + " is not the size" + at + pair_text(want_w, want_h));
+  }
+  if (d.x_offset != want_x || d.y_offset != want_y)
+    c.fail(w + ".offset", pair_text(d.x_offset, d.y_offset) + " is not the window offset" + at + pair_text(want_x, want_y));
 }
 
 }  // namespace
@@ -163,6 +249,7 @@ std::map<std::string, BoardDesc> load_boards(const std::string& path) {
     } else if (d.transport.rfind("mcu-", 0) != 0) {
       c.fail(w + ".transport", "unknown transport '" + d.transport + "'");
     }
+    check_caps(c, w, d);
     out.emplace(d.name, d);
   }
   return out;

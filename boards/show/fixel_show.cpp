@@ -81,16 +81,30 @@ int main(int argc, char** argv) {
   app.footer("Examples:\n  fixel-show --board rpi-st7789-240x240 --scene host_sim/scenes/s1-sphere.json --spin\n"
              "  fixel-show --board ft232h-ili9341 --scene host_sim/scenes/default.json --frames 200\n"
              "  fixel-show --board linux-fbdev --scene host_sim/scenes/default.json --sim --frames 10");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // Bad input is exit 2, as in fixel-sim (CLI11's own codes are 105, 106, ...).
+    std::fprintf(stderr, "fixel-show: %s (fixel-show --help)\n", e.what());
+    return 2;
+  }
   try {
     const auto table = boards::load_boards(boards_path);
     if (list) {
       for (const auto& [n, d] : table) std::printf("%-26s %-8s %s\n", n.c_str(), d.transport.c_str(), d.description.c_str());
       return 0;
     }
-    if (board_name.empty() || scene_path.empty()) throw CLI::RequiredError("--board and --scene");
+    auto names = [&] {
+      std::string n;
+      for (const auto& b : table) n += (n.empty() ? "" : ", ") + b.first;
+      return n;
+    };
+    if (board_name.empty() || scene_path.empty())
+      throw boards::BoardError(std::string(board_name.empty() ? "--board" : "--scene") +
+                               " is required (boards: " + names() + ")");
     const auto it = table.find(board_name);
-    if (it == table.end()) throw boards::BoardError("unknown board '" + board_name + "' (fixel-show --list)");
+    if (it == table.end()) throw boards::BoardError("unknown board '" + board_name + "' (boards: " + names() + ")");
     const boards::BoardDesc& d = it->second;
 
     std::unique_ptr<boards::RealBoard> real;
@@ -146,8 +160,6 @@ int main(int argc, char** argv) {
       if (!simb->errors().empty() || !simb->display_problem().empty()) return 1;
     }
     return failed ? 1 : 0;
-  } catch (const CLI::Error& e) {
-    return app.exit(e);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fixel-show: %s\n", e.what());
     return 2;

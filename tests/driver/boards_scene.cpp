@@ -4,6 +4,8 @@
 // must show exactly host_sim's render of the same scene (render_fixed), with
 // no protocol error. Also: the table's declared offsets are the driver's, and
 // a malformed table is rejected naming the key.
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 
@@ -20,6 +22,20 @@ using namespace fixel::boards;
 
 namespace {
 std::string boards_file() { return std::string(FIXEL_SOURCE_DIR) + "/boards/boards.json"; }
+
+// load_boards' error for a table with this text ("no error" when it loads).
+std::string table_error(const std::string& text) {
+  const std::string path = std::string(FIXEL_BINARY_DIR) + "/bad_boards_" + std::to_string(::getpid()) + ".json";
+  std::ofstream(path) << text;
+  std::string e = "no error";
+  try {
+    load_boards(path);
+  } catch (const BoardError& x) {
+    e = x.what();
+  }
+  std::remove(path.c_str());
+  return e;
+}
 std::string scene_file() { return std::string(FIXEL_SOURCE_DIR) + "/host_sim/scenes/s1-sphere.json"; }
 }  // namespace
 
@@ -50,18 +66,7 @@ TEST_CASE("boards.json loads and its DCS offsets are the driver's", "[boards]") 
 }
 
 TEST_CASE("a malformed board table names the key", "[boards]") {
-  const std::string path = std::string(FIXEL_BINARY_DIR) + "/h4_bad_boards.json";
-  auto with = [&](const std::string& text) {
-    std::ofstream(path) << text;
-    try {
-      load_boards(path);
-    } catch (const BoardError& e) {
-      std::remove(path.c_str());
-      return std::string(e.what());
-    }
-    std::remove(path.c_str());
-    return std::string("no error");
-  };
+  auto with = [](const std::string& text) { return table_error(text); };
   const std::string ok_board =
       R"("description": "x", "panel": "st7789-240x240", "transport": "ft232h", "rotation": 0, "format": "rgb565_be", "size": [240, 240], "offset": [0, 0])";
   CHECK(with(R"({"boards": {"b": {)" + ok_board + R"(, "ft232h": {"vid": "0403", "pid": "6014", "hz": 30000000}, "pins": {"dc": "ADBUS1", "reset": "none", "backlight": "none"}}}})")
@@ -104,4 +109,38 @@ TEST_CASE("a scene rendered into every board's driver shows exactly host_sim's r
     ++boards_run;
   }
   CHECK(boards_run >= 10);
+}
+
+TEST_CASE("board fields a driver cannot honour are refused naming the board and the field", "[boards]") {
+  auto with = [](const std::string& panel, const std::string& fields) {
+    return table_error(R"({"boards": {"b": {"description": "x", "panel": ")" + panel +
+                       R"(", "transport": "spidev", "spidev": {"device": "/dev/spidev0.0", "gpiochip": "gpiochip0", "mode": 0, "hz": 8000000, "command_hz": 8000000}, "pins": {"dc": 24, "reset": 25, "backlight": -1}, )" +
+                       fields + "}}}");
+  };
+  const std::string ssd = R"("format": "mono1", "size": [128, 64], "offset": [0, 0])";
+  CHECK(with("ssd1306-128x64", R"("rotation": 1, )" + ssd)
+            .find("boards.b.rotation: 1 is not supported by panel ssd1306-128x64 (supported: 0, 2)") != std::string::npos);
+  CHECK(with("ssd1306-128x64", R"("rotation": 2, )" + ssd) == "no error");
+  CHECK(with("st7735-128x160", R"("rotation": 0, "format": "rgb565_be", "size": [128, 160], "offset": [2, 1])") == "no error");
+  CHECK(with("st7735-128x160", R"("rotation": 0, "format": "rgb565_be", "size": [128, 160], "offset": [1, 2])")
+            .find("boards.b.offset: [1, 2] is not the window offset of panel st7735-128x160 at rotation 0: [2, 1]") !=
+        std::string::npos);
+  CHECK(with("st7789-240x240", R"("rotation": 0, "format": "rgb565_be", "size": [240, 321], "offset": [0, 0])")
+            .find("boards.b.size: [240, 321] is not the size of panel st7789-240x240 at rotation 0: [240, 240]") !=
+        std::string::npos);
+  CHECK(with("st7789-240x240", R"("rotation": 0, "format": "rgb565_be", "size": [0, 0], "offset": [0, 0])")
+            .find("boards.b.size: [0, 0] is not the size") != std::string::npos);
+  CHECK(with("ili9341-240x320", R"("rotation": 1, "format": "rgb565_be", "size": [320, 240], "offset": [0, 0])") == "no error");
+  for (const char* f : {"mono1", "rgb888", "grey4", "rgb565_le"}) {
+    INFO(f);
+    CHECK(with("st7789-240x240", std::string(R"("rotation": 0, "format": ")") + f + R"(", "size": [240, 240], "offset": [0, 0])")
+              .find(std::string("boards.b.format: ") + f + " is not supported by panel st7789-240x240 (supported: rgb565_be, rgb666)") !=
+          std::string::npos);
+  }
+  CHECK(with("st7789-240x240", R"("rotation": 0, "format": "rgb666", "size": [240, 240], "offset": [0, 0])") == "no error");
+  // An unknown panel lists the known ones.
+  const std::string e = with("st7796-320x480", R"("rotation": 0, "format": "rgb565_be", "size": [320, 480], "offset": [0, 0])");
+  CHECK(e.find("boards.b.panel: unknown panel 'st7796-320x480' (known: ") != std::string::npos);
+  CHECK(e.find("st7789-240x240") != std::string::npos);
+  CHECK(e.find("ssd1306-128x64") != std::string::npos);
 }
