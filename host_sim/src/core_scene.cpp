@@ -50,8 +50,8 @@ void check_view(const ref::Mat4d& view, const Scene& sc) {
     if (!(std::fabs(view[i]) <= kEyeMax))
       throw InputError(located(
           sc.path, "camera.eye",
-          "value " + text_of(sc.camera.eye) + " puts the origin at " + text_of(view[i]) +
-              " in camera axes; the core's Q16.16 view matrix needs [-32767, 32767]"));
+          "value " + text_of(sc.camera.eye) + " puts the world origin " + text_of(view[i]) +
+              " from the eye along a camera axis; the core's Q16.16 view matrix needs [-32767, 32767]"));
 }
 
 // An object's model axes (transform.scale times the mesh's power-of-two scale) must keep

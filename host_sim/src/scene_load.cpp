@@ -82,9 +82,7 @@ class Node {
   // The value as written in the file (nlohmann prints numbers round-trip exact).
   std::string text() const { return j_.dump(); }
   [[noreturn]] void fail_range(double lo, double hi, const std::string& more = "") const {
-    std::ostringstream os;
-    os << "value " << text() << " is outside [" << lo << ", " << hi << "]" << more;
-    fail(os.str());
+    fail("value " + text() + " is outside [" + shortest(lo) + ", " + shortest(hi) + "]" + more);
   }
   double number(double lo, double hi) const {
     if (!j_.is_number()) fail(std::string("expected a number, got ") + type_name(j_));
