@@ -20,13 +20,14 @@ using fixel::testing::CliRun;
 
 namespace {
 
-// One small scene; @LIGHT@, @CAMERA@, @MESH@, @TRANSFORM@ and @OUTPUT@ are replaced per case.
+// One small scene; each @PART@ is replaced per case.
 const char* kBase = R"({
   "output": @OUTPUT@,
   "camera": @CAMERA@,
-  "ambient": 0.1,
+  "background": @BACKGROUND@,
+  "ambient": @AMBIENT@,
   "lights": [ @LIGHT@ ],
-  "materials": { "m": { "ka": 0.5, "kd": 0.7, "ks": 0.4, "n": 16 } },
+  "materials": { "m": @MATERIAL@ },
   "objects": [ { "mesh": @MESH@, "transform": @TRANSFORM@, "material": "m" } ]
 })";
 
@@ -36,6 +37,8 @@ struct Parts {
   std::string light = R"({ "type": "point", "position": [1, 1, 2], "intensity": 0.9 })";
   std::string mesh = R"({ "type": "sphere", "segments": 12, "rings": 6 })";
   std::string transform = R"({ "scale": 1 })";
+  std::string material = R"({ "ka": 0.5, "kd": 0.7, "ks": 0.4, "n": 16 })";
+  std::string background = "0.1", ambient = "0.1";
 };
 
 void replace(std::string& s, const std::string& what, const std::string& with) {
@@ -49,6 +52,9 @@ std::string scene_text(const Parts& p) {
   replace(s, "@LIGHT@", p.light);
   replace(s, "@MESH@", p.mesh);
   replace(s, "@TRANSFORM@", p.transform);
+  replace(s, "@MATERIAL@", p.material);
+  replace(s, "@BACKGROUND@", p.background);
+  replace(s, "@AMBIENT@", p.ambient);
   return s;
 }
 
@@ -142,6 +148,27 @@ const std::vector<Row>& rows() {
          p.camera = cam(R"("eye": [0, 0, 3], "far": 32767)");
          p.transform = in ? R"({ "translate": [0, 0, -32760] })" : R"({ "translate": [0, 0, -32770] })";
        }},
+      // Colours: Q16.16 rounding is at most 2^-17 (below 0.03 LSB at intensity 16): the
+      // scene's own ranges are the limits.
+      {"background", [](Parts& p, bool in) { p.background = in ? "[1, 0, 1]" : "[1, 0, 1.01]"; }},
+      {"ambient", [](Parts& p, bool in) { p.ambient = in ? "16" : "16.01"; }},
+      {"materials.m.kd",
+       [](Parts& p, bool in) { p.material = in ? R"({ "kd": [1, 0.5, 1e-9] })" : R"({ "kd": [1, 0.5, 1.001] })"; }},
+      {"materials.m.ks", [](Parts& p, bool in) { p.material = in ? R"({ "ks": 1, "n": 16 })" : R"({ "ks": -1e-9, "n": 16 })"; }},
+      {"materials.m.n", [](Parts& p, bool in) { p.material = in ? R"({ "ks": 0.5, "n": 2000 })" : R"({ "ks": 0.5, "n": 2000.01 })"; }},
+      {"objects[0].transform.rotate_deg",
+       [](Parts& p, bool in) { p.transform = in ? R"({ "rotate_deg": [3600, -3600, 1e-300] })" : R"({ "rotate_deg": [3600.5, 0, 0] })"; }},
+      // Procedural sizes: the Q4.12 copy is scaled to its largest extent, so only the
+      // model axes above limit them.
+      {"objects[0].transform.scale",
+       [](Parts& p, bool in) {
+         // radius 0.01 -> stored x512; the axis is scale / 512 >= 2^-8 for scale >= 2
+         p.mesh = R"({ "type": "sphere", "segments": 12, "rings": 6, "radius": 0.01 })";
+         p.camera = cam(R"("eye": [0, 0, 0.06], "near": 0.001)");
+         p.transform = in ? R"({ "scale": 2 })" : R"({ "scale": 1.99 })";
+       }},
+      {"objects[0].mesh.size",
+       [](Parts& p, bool in) { p.mesh = in ? R"({ "type": "cube", "size": 1000 })" : R"({ "type": "cube", "size": 0.0009 })"; }},
       // Q4.12 meshes: the smallest feature at least 1/1024 of the largest.
       {"objects[0].mesh.minor_radius",
        [](Parts& p, bool in) {
