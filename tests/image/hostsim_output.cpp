@@ -72,7 +72,7 @@ struct FaultGuard {
 
 }  // namespace
 
-TEST_CASE("--out through a symlink replaces the link's target, and the link stays") {
+TEST_CASE("an output path through a symlink replaces the link's target, and the link stays") {
   Dir d("symlink");
   const std::string s = tiny_scene(d.path);
   std::ofstream(d.path / "target.png") << "old";
@@ -91,7 +91,7 @@ TEST_CASE("--out through a symlink replaces the link's target, and the link stay
   CHECK(listing(d.path) == std::vector<std::string>{"dangling.png", "link.png", "new.png", "scene.json", "target.png"});
 }
 
-TEST_CASE("--out naming a fifo, a device or a directory is refused and left alone") {
+TEST_CASE("an output path naming a fifo, a device or a directory is refused and left alone") {
   Dir d("special");
   const std::string s = tiny_scene(d.path);
   REQUIRE(::mkfifo((d.path / "fifo.png").c_str(), 0600) == 0);
