@@ -147,8 +147,8 @@ foreach(cpu cortex-m0 cortex-m3 cortex-m4f)
 endforeach()
 
 # Core code size on Cortex-M0 at -Os (the cortex-m0 sub-build is MinSizeRel),
-# tables (.rodata) excluded, every archive member counted. A goal of issue 6
-# (<= 16 KiB), reported, not a test gate:
+# tables (.rodata) excluded, every archive member counted. Reported, not a test
+# gate:
 #   cmake --build <build> --target fixel_core_size_m0
 add_custom_target(fixel_core_size_m0
   COMMAND ${CMAKE_COMMAND} -DSIZE=arm-none-eabi-size

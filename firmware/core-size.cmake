@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 # Sums the code and the read-only tables of an ARM archive, per section kind:
 #   cmake -DSIZE=arm-none-eabi-size -DFILE=libfixel_core.a [-DMAX_TEXT=16384] -P core-size.cmake
 # Prints "FIXEL CORE SIZE text=<bytes> rodata=<bytes> data=<bytes> bss=<bytes>"
-# (text = .text* sections only: the "tables excluded" figure of issue 6),
+# (text = .text* sections only: the "tables excluded" figure),
 # then the .text of every member, largest first; with MAX_TEXT it fails when
 # text exceeds it. Counts every member, whether an app uses it or not, so it
 # is an upper bound on what the core adds to an image.

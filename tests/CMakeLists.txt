@@ -20,7 +20,7 @@ target_compile_options(fixel_test_main PRIVATE ${FIXEL_HOST_FLAGS})
 target_precompile_headers(fixel_test_main PRIVATE support/fixel_catch.hpp)
 # catch_main.cpp must see CATCH_CONFIG_MAIN before Catch2 itself.
 # GCC 12 at -O1 + ASan also reports a false -Wmaybe-uninitialized inside
-# Catch2's own session code there.
+# Catch2's own run code there.
 set_source_files_properties(support/catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
                             COMPILE_OPTIONS -Wno-maybe-uninitialized)
 

@@ -1,6 +1,6 @@
 // host_sim/reference/lighting_ref: the double-precision reference of the lighting equations.
 //
-// Owns: RefMaterial, RefLight, RefEnv and shade_ref(). Written from the formulas of issue 3 /
+// Owns: RefMaterial, RefLight, RefEnv and shade_ref(). Written from the formulas of the model /
 // REFERENCE.md section 1, not from the fixed-point core; the accuracy tests and the reference
 // renderer measure the core against it. Per channel:
 //   I = Ie + Ia Ka + sum_i att_i spot_i [Ip Kd max(N.L, 0) + Ip Ks max(R.V, 0)^n]

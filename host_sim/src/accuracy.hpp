@@ -111,7 +111,7 @@ std::string accuracy_json(const AccuracyReport& r);
 // Human-readable table.
 void print_accuracy(std::ostream& os, const AccuracyReport& r);
 
-// The bounds of issue 3 (the tests and `fixel-sim accuracy` use the same numbers).
+// The accuracy bounds (the tests and `fixel-sim accuracy` use the same numbers).
 constexpr double kPowBoundLsb = 0.5;
 constexpr double kLightingBoundLsb = 1.0;
 constexpr double kRsqrtBound = 1e-6;

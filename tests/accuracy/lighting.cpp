@@ -1,4 +1,4 @@
-// Accuracy of the whole lighting equation against the double reference (issue 3: <= 1.0/255
+// Accuracy of the whole lighting equation against the double reference (<= 1.0/255
 // over >= 10^6 random samples with a fixed seed, plus edge cases), and of the fast path.
 #include <cstdio>
 

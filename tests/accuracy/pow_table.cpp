@@ -1,4 +1,4 @@
-// Accuracy of the specular power tables against std::pow (issue 3: <= 0.5/255 for every
+// Accuracy of the specular power tables against std::pow (<= 0.5/255 for every
 // integer n in 1..2000 and fractional n, over dense x). The measuring code is shared with
 // `fixel-sim accuracy` (host_sim/src/accuracy.cpp). Sampling: every Q16 x from 1 down to the
 // first x whose lookup is 0 (below it the lookup stays 0 while pow(x, n) only falls, so that x

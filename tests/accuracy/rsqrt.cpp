@@ -1,4 +1,4 @@
-// Accuracy of rsqrt, reciprocal and normalisation (issue 3: relative error <= 1e-6).
+// Accuracy of rsqrt, reciprocal and normalisation (relative error <= 1e-6).
 #include <cstdio>
 
 #include "fixel_catch.hpp"

@@ -1,4 +1,4 @@
-# tests/fuzz: libFuzzer targets for every parser and the rasterizer (issue 8).
+# tests/fuzz: libFuzzer targets for every parser and the rasterizer.
 #
 #   targets/<name>.cpp     one entry point each (FIXEL_FUZZ_TARGET, fuzz_target.hpp)
 #   corpus/<name>/         committed seed inputs (small, hand-made)

@@ -1,4 +1,4 @@
-// Overflow-safety sweep (issue 8): single triangles whose eye-space coordinates sweep the
+// Overflow-safety sweep: single triangles whose eye-space coordinates sweep the
 // whole documented safe range (geometry.hpp: eye |x|, |y|, |z| < 2^15, model-view entries
 // < 2^15, Q4.12 model positions) and beyond it.
 //  - Inside the range and on screen: the core's coverage equals, pixel for pixel, an

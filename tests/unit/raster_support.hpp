@@ -138,7 +138,7 @@ inline std::unique_ptr<TestMesh> mesh_of(const std::vector<V3>& p,
   return core_of(m);
 }
 
-// The S1 scene of issue 5: 48 x 24 UV sphere, camera (0,0,3) -> origin, fov 45, near 0.1,
+// The standard scene S1: 48 x 24 UV sphere, camera (0,0,3) -> origin, fov 45, near 0.1,
 // far 100, L = normalize(1,1,1), Ia = 0.1, Kd = 0.7 (1, 0.5, 0.2), Ka = Kd, Ks = 0.5, n = 32.
 struct S1 {
   std::unique_ptr<TestMesh> mesh;

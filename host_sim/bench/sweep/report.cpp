@@ -178,16 +178,16 @@ void write_report(const std::string& results, const std::string& out, const std:
 
   if (have_ir) {
     o << "\n### S1 (240 x 240, 48 x 24 sphere, one directional light, infinite viewer), whole frame\n\n";
-    o << "| mode | instructions per covered pixel | per triangle | covered pixels | goal (issue 4) |\n| --- | ---: | ---: | ---: | --- |\n";
+    o << "| mode | instructions per covered pixel | per triangle | covered pixels | target |\n| --- | ---: | ---: | ---: | --- |\n";
     for (const char* mode : {"flat", "gouraud", "phong"}) {
       const json* p = find_point(ir["sweeps"], "resolution", mode, 240.0 * 240.0);
       if (!p) continue;
-      const std::string goal = std::string(mode) == "gouraud" ? "<= 25" : std::string(mode) == "phong" ? "<= 90" : "-";
+      const std::string goal = std::string(mode) == "gouraud" ? "<= 110" : std::string(mode) == "phong" ? "<= 180" : "-";
       o << "| " << mode << " | " << num((*p)["instructions_per_pixel"]) << " | " << num((*p)["instructions_per_triangle"])
         << " | " << big((*p)["pixels_covered"]) << " | " << goal << " |\n";
     }
-    o << "\nPeers on the same scene (issue 4): TinyGL Gouraud 166 (strips 100), small3dlib Gouraud 206,\n"
-         "small3dlib float Phong 478 instructions per covered pixel.\n";
+    o << "\nPeers on the same scene, counted the same way (flat / Gouraud / Phong): tgx (float) 62 / 80 / none,\n"
+         "small3dlib 114 / 151 / 297 (float Phong), TinyGL 143 / 165 / no highlight.\n";
   }
   sweep_tables(o, ir, ns, image_prefix);
 

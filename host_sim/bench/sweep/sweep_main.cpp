@@ -1,5 +1,5 @@
 // fixel-sweep: how the cost of a frame grows with the screen, the mesh, the shading mode and
-// the number of lights (issue 8). Each sweep changes one parameter of S1 (sweep_scene.hpp),
+// the number of lights. Each sweep changes one parameter of S1 (sweep_scene.hpp),
 // prints a table, and writes <out>/sweep.json and one log-log chart per sweep
 // (<out>/<sweep>-ns.png for wall-clock time, <out>/<sweep>-ir.png for instruction counts).
 //

@@ -1,4 +1,4 @@
-// The scenes of the scaling sweeps, built in code from the standard scene S1 (issue 5: a UV
+// The scenes of the scaling sweeps, built in code from the standard scene S1 (a UV
 // sphere of radius 1 at the origin, camera at (0, 0, 3), fov 45, one directional light along
 // (1, 1, 1), Ia = 0.1, Kd = Ka = 0.7 (1, 0.5, 0.2), Ks = 0.5, n = 32) with one parameter
 // changed. Owns: SweepPoint and make_sweep_scene().
