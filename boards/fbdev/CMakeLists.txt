@@ -44,7 +44,7 @@ target_link_options(fixel-fbdev-demo PRIVATE -fno-sanitize=all -static)
 # 4. The host side: boots the guest, takes the screendump, compares.
 add_executable(fixel-fbdev-qemu-test qemu_fbdev_test.cpp)
 target_compile_options(fixel-fbdev-qemu-test PRIVATE ${FIXEL_HOST_FLAGS})
-target_link_libraries(fixel-fbdev-qemu-test PRIVATE fixel_board_fbdev_scene fixel::core)
+target_link_libraries(fixel-fbdev-qemu-test PRIVATE fixel_board_fbdev_scene fixel_board_common fixel::core)
 if(FIXEL_TESTS)
   add_test(NAME driver.fbdev_qemu
            COMMAND fixel-fbdev-qemu-test $<TARGET_FILE:fixel-fbdev-demo> ${CMAKE_BINARY_DIR}/fbdev-qemu)

@@ -193,7 +193,8 @@ bool GudDisplay::send_strip() {
   ++counts_.set_buffers;
   if (!set(gud::REQ_SET_BUFFER, 0, req.data(), static_cast<uint16_t>(req.size()), "SET_BUFFER")) return false;
   int done = 0;
-  const int rc = port_->bulk_out(gud::kBulkEp, strip_.data(), static_cast<int>(b.length), &done, cfg_.timeout_ms);
+  const uint8_t ep = port_->bulk_out_endpoint() != 0 ? port_->bulk_out_endpoint() : gud::kBulkEp;
+  const int rc = port_->bulk_out(ep, strip_.data(), static_cast<int>(b.length), &done, cfg_.timeout_ms);
   if (done > 0) counts_.bulk_bytes += static_cast<uint64_t>(done);
   if (rc != kUsbOk) return fail(usb_error_status(rc), std::string("bulk transfer: ") + usb_error_name(rc));
   if (done != static_cast<int>(b.length)) {

@@ -1,5 +1,6 @@
-// The libusb-1.0 implementation of the USB seam. Not exercised by the tests
-// (no device here); everything above it is, through simulators.
+// The libusb-1.0 implementation of the USB seam. Exercised against a real
+// USB stack by driver.gud_dummy_hcd (boards/usb/vm/: a FunctionFS gadget on
+// dummy_hcd inside a Debian kernel under QEMU); the other tests use simulators.
 #include <libusb-1.0/libusb.h>
 
 #include <cstring>
@@ -12,7 +13,8 @@ namespace {
 
 class LibusbPort final : public UsbPort {
  public:
-  LibusbPort(libusb_context* ctx, libusb_device_handle* h, int iface) : ctx_(ctx), h_(h), iface_(iface) {}
+  LibusbPort(libusb_context* ctx, libusb_device_handle* h, int iface, uint8_t ep_out)
+      : ctx_(ctx), h_(h), iface_(iface), ep_out_(ep_out) {}
   ~LibusbPort() override {
     libusb_release_interface(h_, iface_);
     libusb_close(h_);  // auto-detach re-attaches the kernel driver
@@ -31,12 +33,34 @@ class LibusbPort final : public UsbPort {
                                 timeout_ms);
   }
   uint16_t interface_number() const override { return static_cast<uint16_t>(iface_); }
+  uint8_t bulk_out_endpoint() const override { return ep_out_; }
 
  private:
   libusb_context* ctx_;
   libusb_device_handle* h_;
   int iface_;
+  uint8_t ep_out_;
 };
+
+// The first bulk OUT endpoint of `iface` (alternate setting 0) in the active configuration, 0 if none.
+uint8_t first_bulk_out(libusb_device_handle* h, int iface) {
+  libusb_config_descriptor* cfg = nullptr;
+  if (libusb_get_active_config_descriptor(libusb_get_device(h), &cfg) != 0) return 0;
+  uint8_t ep = 0;
+  for (int i = 0; i < cfg->bNumInterfaces && ep == 0; ++i) {
+    if (cfg->interface[i].num_altsetting < 1) continue;
+    const libusb_interface_descriptor& alt = cfg->interface[i].altsetting[0];
+    if (alt.bInterfaceNumber != iface) continue;
+    for (int e = 0; e < alt.bNumEndpoints && ep == 0; ++e) {
+      const libusb_endpoint_descriptor& d = alt.endpoint[e];
+      if ((d.bEndpointAddress & LIBUSB_ENDPOINT_IN) == 0 &&
+          (d.bmAttributes & LIBUSB_TRANSFER_TYPE_MASK) == LIBUSB_TRANSFER_TYPE_BULK)
+        ep = d.bEndpointAddress;
+    }
+  }
+  libusb_free_config_descriptor(cfg);
+  return ep;
+}
 
 class LibusbOpener final : public UsbOpener {
  public:
@@ -76,7 +100,7 @@ class LibusbOpener final : public UsbOpener {
     rc = libusb_claim_interface(found, m.interface);
     if (rc != 0) { libusb_close(found); libusb_exit(ctx); *error = rc; return nullptr; }
     *error = kUsbOk;
-    return std::make_unique<LibusbPort>(ctx, found, m.interface);
+    return std::make_unique<LibusbPort>(ctx, found, m.interface, first_bulk_out(found, m.interface));
   }
 };
 

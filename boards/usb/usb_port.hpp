@@ -49,6 +49,10 @@ class UsbPort {
   virtual int bulk_in(uint8_t endpoint, uint8_t* data, int length, int* transferred,
                       unsigned timeout_ms) = 0;
   virtual uint16_t interface_number() const { return 0; }
+  // The claimed interface's first bulk OUT endpoint as its descriptor gives
+  // it, 0 when unknown (simulators): protocols then use their default. A
+  // gadget's endpoint numbers are the UDC's choice (dummy_hcd: 0x02).
+  virtual uint8_t bulk_out_endpoint() const { return 0; }
 };
 
 struct UsbMatch {

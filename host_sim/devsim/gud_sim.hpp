@@ -40,6 +40,9 @@ class GudSim {
   // The assembled frame, width x height pixels in the committed format (little-endian).
   const std::vector<uint8_t>& frame() const { return frame_; }
   uint64_t buffers_completed() const { return buffers_done_; }
+  // Bulk bytes the pending SET_BUFFER still expects (0 when none is pending): a
+  // real device (boards/usb/vm) reads exactly this many from its bulk endpoint.
+  size_t bulk_expected() const { return pending_ ? blen_ - bulk_.size() : 0; }
   void unplug() { unplugged_ = true; }
 
  private:
