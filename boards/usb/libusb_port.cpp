@@ -3,7 +3,9 @@
 // dummy_hcd inside a Debian kernel under QEMU); the other tests use simulators.
 #include <libusb-1.0/libusb.h>
 
+#include <chrono>
 #include <cstring>
+#include <thread>
 
 #include "usb/usb_port.hpp"
 
@@ -22,20 +24,37 @@ class LibusbPort final : public UsbPort {
   }
   int control(uint8_t rt, uint8_t req, uint16_t value, uint16_t index, uint8_t* data, uint16_t len,
               unsigned timeout_ms) override {
-    return libusb_control_transfer(h_, rt, req, value, index, data, len, timeout_ms);
+    return gone_or(libusb_control_transfer(h_, rt, req, value, index, data, len, timeout_ms));
   }
   int bulk_out(uint8_t ep, const uint8_t* data, int len, int* transferred, unsigned timeout_ms) override {
     // libusb's signature is not const-correct; it does not write to OUT buffers.
-    return libusb_bulk_transfer(h_, ep, const_cast<uint8_t*>(data), len, transferred, timeout_ms);
+    return gone_or(libusb_bulk_transfer(h_, ep, const_cast<uint8_t*>(data), len, transferred, timeout_ms));
   }
   int bulk_in(uint8_t ep, uint8_t* data, int len, int* transferred, unsigned timeout_ms) override {
-    return libusb_bulk_transfer(h_, static_cast<uint8_t>(ep | LIBUSB_ENDPOINT_IN), data, len, transferred,
-                                timeout_ms);
+    return gone_or(libusb_bulk_transfer(h_, static_cast<uint8_t>(ep | LIBUSB_ENDPOINT_IN), data, len, transferred,
+                                        timeout_ms));
   }
   uint16_t interface_number() const override { return static_cast<uint16_t>(iface_); }
   uint8_t bulk_out_endpoint() const override { return ep_out_; }
 
  private:
+  // A transfer in flight when the device goes away may end as an I/O error
+  // rather than "no device" (seen on dummy_hcd: the URB is killed before
+  // usbfs reports the disconnect). A standard GET_STATUS (a real transfer;
+  // libusb answers GET_CONFIGURATION from sysfs) tells the two apart; it fails
+  // too while the hub has not yet processed the disconnect, so it is retried
+  // for up to 100 ms before the I/O error stands.
+  int gone_or(int rc) {
+    if (rc != LIBUSB_ERROR_IO && rc != LIBUSB_ERROR_PIPE) return rc;
+    for (int i = 0; i < 10; ++i) {
+      uint8_t st[2];
+      const int probe = libusb_control_transfer(h_, LIBUSB_ENDPOINT_IN, LIBUSB_REQUEST_GET_STATUS, 0, 0, st, 2, 100);
+      if (probe == LIBUSB_ERROR_NO_DEVICE) return LIBUSB_ERROR_NO_DEVICE;
+      if (probe >= 0) return rc;  // still there: a real I/O error
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return rc;
+  }
   libusb_context* ctx_;
   libusb_device_handle* h_;
   int iface_;

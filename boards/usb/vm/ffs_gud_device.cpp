@@ -13,7 +13,11 @@
 // reaches the last row completes, the assembled frame goes to <frame-file>
 // (and the number of completed buffers to <frame-file>.count) and the console
 // gets "FIXEL-GUD-FRAME <buffers> <bytes> <fnv1a64>".
+// The fault: with <unbind-at-byte> and the gadget's configfs UDC file, the
+// device unbinds itself from the UDC (the USB cable pulled, as the host sees
+// it) once that many bulk bytes arrived, in the middle of a bulk transfer.
 //   usage: fixel-ffs-gud-device <functionfs-mount> <frame-file> <ready-file>
+//                               [<unbind-at-byte> <gadget-UDC-file>]
 #include <fcntl.h>
 #include <linux/usb/ch9.h>
 #include <linux/usb/functionfs.h>
@@ -23,6 +27,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <string>
@@ -89,10 +94,18 @@ bool write_file(const std::string& path, const void* p, size_t n) {
   return std::fclose(f) == 0 && ok && std::rename(tmp.c_str(), path.c_str()) == 0;
 }
 
+// configfs attributes are written in place (no rename).
+void write_file_in_place(const std::string& path, const std::string& text) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (!f || std::fputs(text.c_str(), f) < 0 || std::fclose(f) != 0)
+    std::printf("FIXEL-GUD-DEV-ERROR cannot write %s: %s\n", path.c_str(), std::strerror(errno));
+}
+
 class Device {
  public:
   Device(int ep0, int ep1, std::string frame_file)
       : ep0_(ep0), ep1_(ep1), frame_file_(std::move(frame_file)), sim_(config()) {}
+  void unbind_at(uint64_t bytes, std::string udc_file) { unbind_at_ = bytes; udc_file_ = std::move(udc_file); }
 
   static devsim::GudSimConfig config() {
     devsim::GudSimConfig c;
@@ -135,6 +148,13 @@ class Device {
       }
       std::lock_guard<std::mutex> l(mu_);
       bytes_ += static_cast<uint64_t>(n);
+      if (unbind_at_ != 0 && bytes_ >= unbind_at_) {
+        unbind_at_ = 0;
+        std::printf("FIXEL-GUD-DEV-UNBIND at %llu bulk bytes, %zu of the buffer still to come\n",
+                    static_cast<unsigned long long>(bytes_), sim_.bulk_expected() - static_cast<size_t>(n));
+        std::fflush(stdout);
+        std::thread([f = udc_file_] { write_file_in_place(f, "\n"); }).detach();
+      }
       sim_.bulk_out(buf.data(), static_cast<size_t>(n));
       if (sim_.bulk_expected() == 0) {
         if (last_.y + last_.height == kHeight) frame_done();
@@ -217,14 +237,16 @@ class Device {
   std::condition_variable cv_;
   devsim::GudSim sim_;
   gud::SetBuffer last_;
-  uint64_t bytes_ = 0, frames_ = 0, stalls_ = 0;
+  uint64_t bytes_ = 0, frames_ = 0, stalls_ = 0, unbind_at_ = 0;
+  std::string udc_file_;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::printf("FIXEL-GUD-DEV-ERROR usage: fixel-ffs-gud-device <functionfs-mount> <frame-file> <ready-file>\n");
+  if (argc != 4 && argc != 6) {
+    std::printf("FIXEL-GUD-DEV-ERROR usage: fixel-ffs-gud-device <functionfs-mount> <frame-file> <ready-file> "
+                "[<unbind-at-byte> <gadget-UDC-file>]\n");
     return 2;
   }
   const std::string ffs = argv[1];
@@ -235,6 +257,7 @@ int main(int argc, char** argv) {
   const int ep1 = ::open((ffs + "/ep1").c_str(), O_RDONLY);
   if (ep1 < 0) { std::printf("FIXEL-GUD-DEV-ERROR open %s/ep1: %s\n", ffs.c_str(), std::strerror(errno)); return 1; }
   Device dev(ep0, ep1, argv[2]);
+  if (argc == 6) dev.unbind_at(std::strtoull(argv[4], nullptr, 10), argv[5]);
   std::thread bulk([&] { dev.serve_bulk(); });
   bulk.detach();
   if (!write_file(argv[3], "1\n", 2)) { std::printf("FIXEL-GUD-DEV-ERROR cannot write %s\n", argv[3]); return 1; }

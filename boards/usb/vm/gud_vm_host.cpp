@@ -10,7 +10,10 @@
 //   FIXEL-GUD-HOST <set_buffers> <bulk_bytes> <control_bytes> <status_polls> <covered> <drawn> <ms>
 //   FIXEL-GUD-COMPARE <differing bytes> <first differing byte or -1> <fnv1a64 of the host render>
 //   FIXEL-GUD-HOST-ERROR <why>
-//   usage: fixel-gud-vm-host <frame-file>
+// With --then-unplugged it renders a second frame, during which the device
+// unbinds from the UDC, and reports how that frame and a re-init ended:
+//   FIXEL-GUD-FAULT ms=<ms>; frame=<status>; reinit=<status>; <error text>
+//   usage: fixel-gud-vm-host <frame-file> [--then-unplugged]
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -43,7 +46,8 @@ std::string slurp(const std::string& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) return error("usage: fixel-gud-vm-host <frame-file>");
+  const bool unplug = argc == 3 && std::string(argv[2]) == "--then-unplugged";
+  if (argc != 2 && !unplug) return error("usage: fixel-gud-vm-host <frame-file> [--then-unplugged]");
   const std::string frame_file = argv[1];
   auto opener = boards::make_libusb_opener();
   boards::GudDisplay gud(*opener, boards::GudConfig{});
@@ -91,5 +95,18 @@ int main(int argc, char** argv) {
   std::printf("FIXEL-GUD-COMPARE %zu %lld %016llx\n", bad, first,
               static_cast<unsigned long long>(boards::vm::fnv1a64(want.data(), want.size())));
   std::fflush(stdout);
-  return bad == 0 ? 0 : 1;
+  if (bad != 0 || !unplug) return bad == 0 ? 0 : 1;
+
+  // The fault: the device goes away in the middle of this frame's bulk data.
+  const auto t1 = std::chrono::steady_clock::now();
+  const bool second = boards::fbscene::render(gud, gud.format(), &rs);
+  const auto fault_ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t1).count();
+  const display::BusStatus frame_status = second ? display::BusStatus::ok : gud.last_status();
+  const std::string why = gud.last_error();
+  const display::BusStatus reinit = gud.init();
+  std::printf("FIXEL-GUD-FAULT ms=%lld; frame=%s; reinit=%s; %s\n", static_cast<long long>(fault_ms),
+              display::bus_status_name(frame_status), display::bus_status_name(reinit), why.c_str());
+  std::fflush(stdout);
+  return 0;
 }

@@ -24,6 +24,7 @@
 
 #include "common/qemu_vm.hpp"
 #include "fbdev/fb_scene.hpp"
+#include "fixel/display/bus.hpp"
 #include "usb/vm/frame_hash.hpp"
 
 namespace fs = std::filesystem;
@@ -31,6 +32,11 @@ using namespace fixel;
 using namespace fixel::boards::qemu_vm;
 
 namespace {
+
+// The fault: the device unbinds from the UDC once this many bulk bytes have
+// arrived: one whole 800x600 RGB565 frame, then 5 of the second frame's 64000-byte
+// buffers and the first 16 KiB read of the 6th (a bulk transfer in flight).
+constexpr unsigned long long kFrameBytes = 800ull * 600 * 2, kUnbindAt = kFrameBytes + 5 * 64000 + 16384;
 
 // configfs gadget with one FunctionFS function; the device program writes its
 // descriptors before the UDC is bound (FunctionFS refuses to bind earlier).
@@ -46,10 +52,11 @@ std::string init_script(const std::vector<fs::path>& modules) {
        "mkdir $G/strings/0x409 && echo fixel > $G/strings/0x409/manufacturer && echo 'fixel GUD (FunctionFS)' > $G/strings/0x409/product\n"
        "mkdir $G/configs/c.1 $G/functions/ffs.gud && ln -s $G/functions/ffs.gud $G/configs/c.1/\n"
        "mkdir -p /dev/ffs-gud && mount -t functionfs gud /dev/ffs-gud || echo FIXEL-GUD-VM-ERROR mount functionfs\n"
-       "/fixel-ffs-gud-device /dev/ffs-gud /tmp/gud-frame.bin /tmp/gud-ready &\n"
+       "/fixel-ffs-gud-device /dev/ffs-gud /tmp/gud-frame.bin /tmp/gud-ready " + std::to_string(kUnbindAt) +
+       " $G/UDC &\n"
        "for i in $(seq 100); do [ -e /tmp/gud-ready ] && break; sleep 0.1; done\n"
        "ls /sys/class/udc > $G/UDC || echo FIXEL-GUD-VM-ERROR bind UDC\n"
-       "/fixel-gud-vm-host /tmp/gud-frame.bin\n"
+       "/fixel-gud-vm-host /tmp/gud-frame.bin --then-unplugged\n"
        "echo FIXEL-INIT-END\nwhile true; do sleep 60; done\n";
   return s;
 }
@@ -90,7 +97,7 @@ int main(int argc, char** argv) {
   Vm vm(work, k.vmlinuz, initrd, "console=ttyS0 panic=-1 quiet", {});
   const std::string seen = vm.wait_for({"FIXEL-GUD-COMPARE", "FIXEL-GUD-HOST-ERROR", "FIXEL-INIT-END"}, 150);
   const double secs = vm.seconds();
-  vm.wait_for({"FIXEL-INIT-END"}, 5);
+  const std::string fault_seen = vm.wait_for({"FIXEL-GUD-FAULT", "FIXEL-INIT-END"}, 30);
   vm.stop();
   const std::string& log = vm.log();
   if (seen.empty()) return fail("guest did not finish in 150 s (or qemu exited); serial log:\n" + vm.log_tail());
@@ -132,5 +139,17 @@ int main(int argc, char** argv) {
   if (st.pixels_covered != covered || st.triangles_drawn != drawn) return fail("guest and host render stats differ");
   if (std::string(host_hash) != dev_hash || std::string(host_hash) != vm_hash)
     return fail("the device's frame is not the host's render of the scene");
+
+  // The fault: a clear "disconnected" for the frame, within the transfer timeout, and no device to re-init.
+  const std::string fault = last_line(log, "FIXEL-GUD-FAULT");
+  long long fault_ms = -1;
+  if (fault_seen != "FIXEL-GUD-FAULT" || std::sscanf(fault.c_str(), "ms=%lld;", &fault_ms) != 1)
+    return fail("the host side did not report the unplugged frame (hung?):\n" + vm.log_tail());
+  std::printf("unbind mid-frame (%s): %s\n", last_line(log, "FIXEL-GUD-DEV-UNBIND").c_str(), fault.c_str());
+  const std::string want_frame = std::string("frame=") + display::bus_status_name(display::BusStatus::disconnected) + ";";
+  if (fault.find(want_frame) == std::string::npos) return fail("the unplugged frame did not end " + want_frame);
+  if (fault_ms > 2000) return fail("the unplugged frame took " + std::to_string(fault_ms) + " ms to fail");
+  if (fault.find(std::string("reinit=") + display::bus_status_name(display::BusStatus::ok) + ";") != std::string::npos)
+    return fail("re-init succeeded without a device");
   return 0;
 }
