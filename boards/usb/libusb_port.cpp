@@ -1,8 +1,11 @@
-// The libusb-1.0 implementation of the USB seam. Not exercised by the tests
-// (no device here); everything above it is, through simulators.
+// The libusb-1.0 implementation of the USB seam. Exercised against a real
+// USB stack by driver.gud_dummy_hcd (boards/usb/vm/: a FunctionFS gadget on
+// dummy_hcd inside a Debian kernel under QEMU); the other tests use simulators.
 #include <libusb-1.0/libusb.h>
 
+#include <chrono>
 #include <cstring>
+#include <thread>
 
 #include "usb/usb_port.hpp"
 
@@ -12,7 +15,8 @@ namespace {
 
 class LibusbPort final : public UsbPort {
  public:
-  LibusbPort(libusb_context* ctx, libusb_device_handle* h, int iface) : ctx_(ctx), h_(h), iface_(iface) {}
+  LibusbPort(libusb_context* ctx, libusb_device_handle* h, int iface, uint8_t ep_out)
+      : ctx_(ctx), h_(h), iface_(iface), ep_out_(ep_out) {}
   ~LibusbPort() override {
     libusb_release_interface(h_, iface_);
     libusb_close(h_);  // auto-detach re-attaches the kernel driver
@@ -20,23 +24,62 @@ class LibusbPort final : public UsbPort {
   }
   int control(uint8_t rt, uint8_t req, uint16_t value, uint16_t index, uint8_t* data, uint16_t len,
               unsigned timeout_ms) override {
-    return libusb_control_transfer(h_, rt, req, value, index, data, len, timeout_ms);
+    return gone_or(libusb_control_transfer(h_, rt, req, value, index, data, len, timeout_ms));
   }
   int bulk_out(uint8_t ep, const uint8_t* data, int len, int* transferred, unsigned timeout_ms) override {
     // libusb's signature is not const-correct; it does not write to OUT buffers.
-    return libusb_bulk_transfer(h_, ep, const_cast<uint8_t*>(data), len, transferred, timeout_ms);
+    return gone_or(libusb_bulk_transfer(h_, ep, const_cast<uint8_t*>(data), len, transferred, timeout_ms));
   }
   int bulk_in(uint8_t ep, uint8_t* data, int len, int* transferred, unsigned timeout_ms) override {
-    return libusb_bulk_transfer(h_, static_cast<uint8_t>(ep | LIBUSB_ENDPOINT_IN), data, len, transferred,
-                                timeout_ms);
+    return gone_or(libusb_bulk_transfer(h_, static_cast<uint8_t>(ep | LIBUSB_ENDPOINT_IN), data, len, transferred,
+                                        timeout_ms));
   }
   uint16_t interface_number() const override { return static_cast<uint16_t>(iface_); }
+  uint8_t bulk_out_endpoint() const override { return ep_out_; }
 
  private:
+  // A transfer in flight when the device goes away may end as an I/O error
+  // rather than "no device" (seen on dummy_hcd: the URB is killed before
+  // usbfs reports the disconnect). A standard GET_STATUS (a real transfer;
+  // libusb answers GET_CONFIGURATION from sysfs) tells the two apart; it fails
+  // too while the hub has not yet processed the disconnect, so it is retried
+  // for up to 100 ms before the I/O error stands.
+  int gone_or(int rc) {
+    if (rc != LIBUSB_ERROR_IO && rc != LIBUSB_ERROR_PIPE) return rc;
+    for (int i = 0; i < 10; ++i) {
+      uint8_t st[2];
+      const int probe = libusb_control_transfer(h_, LIBUSB_ENDPOINT_IN, LIBUSB_REQUEST_GET_STATUS, 0, 0, st, 2, 100);
+      if (probe == LIBUSB_ERROR_NO_DEVICE) return LIBUSB_ERROR_NO_DEVICE;
+      if (probe >= 0) return rc;  // still there: a real I/O error
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return rc;
+  }
   libusb_context* ctx_;
   libusb_device_handle* h_;
   int iface_;
+  uint8_t ep_out_;
 };
+
+// The first bulk OUT endpoint of `iface` (alternate setting 0) in the active configuration, 0 if none.
+uint8_t first_bulk_out(libusb_device_handle* h, int iface) {
+  libusb_config_descriptor* cfg = nullptr;
+  if (libusb_get_active_config_descriptor(libusb_get_device(h), &cfg) != 0) return 0;
+  uint8_t ep = 0;
+  for (int i = 0; i < cfg->bNumInterfaces && ep == 0; ++i) {
+    if (cfg->interface[i].num_altsetting < 1) continue;
+    const libusb_interface_descriptor& alt = cfg->interface[i].altsetting[0];
+    if (alt.bInterfaceNumber != iface) continue;
+    for (int e = 0; e < alt.bNumEndpoints && ep == 0; ++e) {
+      const libusb_endpoint_descriptor& d = alt.endpoint[e];
+      if ((d.bEndpointAddress & LIBUSB_ENDPOINT_IN) == 0 &&
+          (d.bmAttributes & LIBUSB_TRANSFER_TYPE_MASK) == LIBUSB_TRANSFER_TYPE_BULK)
+        ep = d.bEndpointAddress;
+    }
+  }
+  libusb_free_config_descriptor(cfg);
+  return ep;
+}
 
 class LibusbOpener final : public UsbOpener {
  public:
@@ -76,7 +119,7 @@ class LibusbOpener final : public UsbOpener {
     rc = libusb_claim_interface(found, m.interface);
     if (rc != 0) { libusb_close(found); libusb_exit(ctx); *error = rc; return nullptr; }
     *error = kUsbOk;
-    return std::make_unique<LibusbPort>(ctx, found, m.interface);
+    return std::make_unique<LibusbPort>(ctx, found, m.interface, first_bulk_out(found, m.interface));
   }
 };
 
