@@ -43,8 +43,9 @@ int main(int argc, char** argv) {
   }
   RenderStats rs{};
   if (!boards::fbscene::render(panel, panel.format(), &rs)) {
-    std::printf("FIXEL-FB-ERROR render failed (refused %d, sink aborted %d, %s)\n",
-                int{rs.frame_refused}, int{rs.sink_aborted}, panel.error().c_str());
+    char why[160];
+    describe_failure(rs, why, sizeof why);
+    std::printf("FIXEL-FB-ERROR frame incomplete: %s (%s)\n", why, panel.error().c_str());
     return 1;
   }
   std::printf("FIXEL-FB-DONE %u %u %u %u %u %u\n", g.xres, g.yres, g.bits_per_pixel, g.line_length,

@@ -120,6 +120,12 @@ int main(int argc, char** argv) {
       if (spin_forever) spin(*cs, original, f * (2 * M_PI / 120));
       RenderStats st{};
       if (!renderer.render(cs->scene, cs->target, timed, &st)) {
+        if (st.failed_limit != FrameLimit::sink) {  // the scene or limits: no frame will do
+          char why[160];
+          describe_failure(st, why, sizeof why);
+          std::fprintf(stderr, "fixel-show: frame incomplete: %s\n", why);
+          return 3;
+        }
         ++failed;
         std::fprintf(stderr, "frame %d failed: %s %s\n", f, display::bus_status_name(panel.last_status()),
                      sim ? "" : real->last_error().c_str());

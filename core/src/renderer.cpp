@@ -111,6 +111,12 @@ struct Frame {
   int n_sorted;          // xorder[0 .. n_sorted) is sorted (the rest: activated since)
   int max_act;
   int free_hint;         // where the search for a free slot starts
+  // Rows that more entries cross than the list holds (render_crowded_row): while `crowded`,
+  // each row is rebuilt from a scan of the triangle list instead of the pending list.
+  bool crowded;
+  bool no_room;          // set by an activation that did not fit (nothing was taken)
+  bool rescan;           // activating for render_crowded_row: pieces off the row take no slot
+  uint32_t count_from;   // crowded: triangles of this row from this index on are counted
 };
 
 constexpr uint8_t kFreeSlot = 0xFF;
@@ -416,6 +422,14 @@ int16_t to_q15(Q2_30 v) noexcept {
   return static_cast<int16_t>(r > 32767 ? 32767 : (r < -32767 ? -32767 : r));
 }
 
+// Does a piece have row y (rows before its first are empty spans in the list, as at
+// activation)? Only rescans ask: a piece finished before y needs no slot there.
+bool piece_on_row(const TrianglePiece& p, int32_t y) noexcept {
+  int32_t y0 = 0, y1 = 0;
+  row_range(p.s, &y0, &y1);
+  return y < y1;
+}
+
 // A free slot for a new entry, appended to the x order (the row sort places it). The caller
 // has checked that there is room and fills the entry in place.
 ActiveTriangle& take_slot(Frame& f) noexcept {
@@ -460,6 +474,7 @@ __attribute__((noinline)) void activate_clipped(Frame& f, const SourceTriangle& 
 }
 
 __attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
+  if (f.crowded && !f.rescan) return;  // render_crowded_row activates this row's triangles
   // Find the object (objects are few; their triangle bases are increasing).
   uint16_t o = 0;
   while (o + 1 < f.scene->object_count && f.obj[o + 1].tbase <= g) ++o;
@@ -506,8 +521,17 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   const Mesh& mesh = *so.mesh;
   const ObjectFrame& of = f.obj[o];
   const MeshTriangle& tri = *src.tri;
-  if (f.n_act + n > f.max_act) {
-    ++f.st->capacity_dropped;
+  int need = n;
+  if (f.rescan) {
+    need = 0;
+    for (int pi = 0; pi < n; ++pi) need += piece_on_row(pieces[pi], y) ? 1 : 0;
+  }
+  if (f.n_act + need > f.max_act) {  // nothing taken or counted
+    f.no_room = true;  // a rescan makes room and comes back
+    if (!f.rescan) {   // from the pending list: this row is rebuilt (render_crowded_row)
+      f.crowded = true;
+      f.count_from = g;  // the row's earlier triangles were counted
+    }
     return;
   }
   Vec3<Q16_16> eye[3];
@@ -615,6 +639,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
 
   for (int pi = 0; pi < n; ++pi) {
     const TrianglePiece& p = pieces[pi];
+    if (f.rescan && !piece_on_row(p, y)) continue;
     ActiveTriangle& a = take_slot(f);  // built in place: every field is set below
     a.object = static_cast<uint8_t>(o);
     a.shading = static_cast<uint8_t>(so.shading);
@@ -841,43 +866,237 @@ void advance_row(Frame& f, int32_t next_y) noexcept {
   f.n_sorted = m;
 }
 
-bool scene_valid(const Scene& s, const RenderTarget& t, const RendererLimits* l) noexcept {
-  if (t.width == 0 || t.height == 0 || t.band_lines == 0) return false;
-  if (static_cast<int>(t.format) >= kPixelFormatCount) return false;  // not a PixelFormat
-  if (s.object_count > 0 && s.objects == nullptr) return false;
+// ---- rows that more entries cross than the active list holds ----------------------------
+
+// Empties the active list (its slots serve render_crowded_row's groups).
+void clear_slots(Frame& f) noexcept {
+  for (int i = 0; i < f.max_act; ++i) f.act[i].shading = kFreeSlot;
+  f.n_act = 0;
+  f.n_sorted = 0;
+  f.free_hint = 0;
+}
+
+// Can triangle g (first row <= y) still have row y? Exact from the cached rows when its
+// vertices need no clipping; otherwise yes (activation then skips its pieces off the row).
+bool may_cross(const Frame& f, uint32_t g, int32_t y) noexcept {
+  uint16_t o = 0;
+  while (o + 1 < f.scene->object_count && f.obj[o + 1].tbase <= g) ++o;
+  const ObjectFrame& of = f.obj[o];
+  const MeshTriangle& tri = f.scene->objects[o].mesh->triangles[g - of.tbase];
+  ScreenTriangle rows{};
+  for (int k = 0; k < 3; ++k) {
+    const uint32_t gv = of.vbase + tri.v[k];
+    if (f.cache != nullptr) {
+      if (f.cache[gv].x_q4 == kNeedsClip) return true;
+      rows.v[k].y_q4 = f.cache[gv].y_q4;
+    } else {
+      if (f.cache_y[gv] == kNeedsClip) return true;
+      rows.v[k].y_q4 = f.cache_y[gv];
+    }
+  }
+  int32_t y0 = 0, y1 = 0;
+  row_range(rows, &y0, &y1);
+  return y < y1;
+}
+
+// Activates, at row y, every piece that has row y, in submission order: a scan of the
+// triangle list. When the next triangle does not fit, group() is called (it must empty the
+// list) and the triangle activated again. Stats are counted once per triangle (count: at its
+// first row, from f.count_from on); the others go to f.uncounted.
+template <class Group>
+void activate_row(Frame& f, int32_t y, bool count, Group group) {
+  f.rescan = true;
+  RenderStats* const real = f.st;
+  scan_triangles(f, false, [&](uint32_t g, int32_t fr) {
+    if (fr > y || !may_cross(f, g, y)) return;
+    f.st = count && fr == y && g >= f.count_from ? real : &f.uncounted;
+    for (;;) {
+      f.no_room = false;
+      activate(f, g, y);
+      if (!f.no_room) break;
+      group();  // max_active >= kMaxPieces: an empty list takes any triangle
+    }
+  });
+  f.st = real;
+  f.rescan = false;
+}
+
+// The winner line's values while a crowded row is resolved (render_crowded_row).
+constexpr uint8_t kCovered = 0;  // some entry covers the pixel; depth[x] is the nearest
+constexpr uint8_t kClaimed = 1;  // its winner has been shaded
+
+// Calls pixel(slot, x, z) for each pixel x of each listed entry's span, entry by entry in
+// list order, z its depth there (stepped as cluster() steps it), then done(slot, x1).
+template <class Pixel, class Done>
+void each_span_pixel(Frame& f, Pixel pixel, Done done) noexcept {
+  for (int i = 0; i < f.n_act; ++i) {
+    const uint8_t slot = f.xorder[i];
+    const int32_t x0 = f.bounds[slot].lo, x1 = f.bounds[slot].hi;
+    if (x0 >= x1) continue;
+    const ActiveTriangle& a = f.act[slot];
+    int32_t z = depth_at(a, x0);
+    const int32_t dz = depth_step(a);
+    for (int32_t x = x0; x < x1; ++x) {
+      pixel(slot, x, z);
+      z = static_cast<int32_t>(static_cast<uint32_t>(z) + static_cast<uint32_t>(dz));  // as cluster()
+    }
+    done(slot, x1);
+  }
+}
+
+// Depth of the listed entries into the depth line: the nearest so far (the first on equal
+// depth: entries come in submission order).
+void group_depth(Frame& f) noexcept {
+  int32_t* d = f.depth;
+  uint8_t* win = f.winner;
+  each_span_pixel(
+      f,
+      [&](uint8_t, int32_t x, int32_t z) {
+        if (win[x] == kNoWinner || z > d[x]) {
+          d[x] = z;
+          win[x] = kCovered;
+        }
+      },
+      [](uint8_t, int32_t) {});
+}
+
+// Shades the pixels the listed entries won: an entry wins an unclaimed pixel where its depth
+// is the line's (the first such in submission order, as cluster()'s tie rule); each run of
+// won pixels is one span, the same runs as cluster() makes.
+void group_shade(Frame& f, RowShader& rs) noexcept {
+  const int32_t* d = f.depth;
+  uint8_t* win = f.winner;
+  int32_t run = -1;  // start of the open run of won pixels
+  each_span_pixel(
+      f,
+      [&](uint8_t slot, int32_t x, int32_t z) {
+        if (win[x] == kCovered && z == d[x]) {
+          win[x] = kClaimed;
+          if (run < 0) run = x;
+        } else if (run >= 0) {
+          rs.span(slot, run, x);
+          run = -1;
+        }
+      },
+      [&](uint8_t slot, int32_t x1) {
+        if (run >= 0) rs.span(slot, run, x1);
+        run = -1;
+      });
+}
+
+// A row with more entries than the active list holds (or the first row after such a
+// row): its entries are activated from a scan of the triangle list, in groups that fit the
+// list. If they fit in one, that is the active list again: returns false, and the caller
+// renders the row as usual (render_row, advance_row; not called here, so that render()
+// keeps advance_row inlined). Otherwise the groups' depths are resolved in the depth line, then a second scan shades
+// each pixel once, from the group of its winner. Slower (two scans of the triangle list
+// per such row), never different: the same winners, runs and spans as render_row.
+__attribute__((noinline)) bool render_crowded_row(Frame& f, int32_t y, uint8_t* line) noexcept {
+  clear_slots(f);
+  uint32_t entries = 0;
+  bool grouped = false;
+  activate_row(f, y, true, [&]() {
+    if (!grouped)
+      for (int32_t x = 0; x < f.vp.width; ++x) f.winner[x] = kNoWinner;
+    grouped = true;
+    entries += static_cast<uint32_t>(f.n_act);
+    group_depth(f);
+    clear_slots(f);
+  });
+  entries += static_cast<uint32_t>(f.n_act);
+  if (entries > f.st->active_peak) f.st->active_peak = entries;
+  f.count_from = 0;
+  if (!grouped) {  // they fit: the list holds every entry of the row again
+    f.crowded = false;
+    return false;
+  }
+  group_depth(f);
+  clear_slots(f);
+  RowShader rs{f, y, line};
+  activate_row(f, y, false, [&]() {
+    group_shade(f, rs);
+    clear_slots(f);
+  });
+  group_shade(f, rs);
+  clear_slots(f);
+  for (int32_t x = 0; x < f.vp.width;) {
+    int32_t r = x + 1;
+    const bool covered = f.winner[x] != kNoWinner;
+    while (r < f.vp.width && (f.winner[r] != kNoWinner) == covered) ++r;
+    if (!covered) rs.background(x, r);
+    x = r;
+  }
+  f.st->pixels_covered += rs.covered;
+  f.st->pixels_shaded += rs.shaded;
+  return true;
+}
+
+// Records why a frame cannot be rendered; returns false for the caller to return.
+bool refuse(RenderStats& st, FrameLimit why, uint32_t value = 0, uint32_t needed = 0) noexcept {
+  st.frame_refused = true;
+  st.failed_limit = why;
+  st.limit_value = value;
+  st.needed = needed;
+  return false;
+}
+
+// Is the scene renderable on the target (within the limits, if given)? If not, the stats say
+// why (refuse).
+bool scene_valid(const Scene& s, const RenderTarget& t, const RendererLimits* l, RenderStats& st) noexcept {
+  if (t.width == 0 || t.height == 0 || t.band_lines == 0) return refuse(st, FrameLimit::target);
+  if (static_cast<int>(t.format) >= kPixelFormatCount) return refuse(st, FrameLimit::target);  // not a PixelFormat
+  if (s.object_count > 0 && s.objects == nullptr) return refuse(st, FrameLimit::scene);
   if (l != nullptr) {
-    if (t.width > l->max_width || t.height > l->max_height || t.band_lines > l->max_band_lines ||
-        s.object_count > l->max_objects)
-      return false;
-    if (bits_per_pixel(t.format) > 8u * l->max_bytes_per_pixel) return false;
+    if (t.width > l->max_width) return refuse(st, FrameLimit::max_width, l->max_width, t.width);
+    if (t.height > l->max_height) return refuse(st, FrameLimit::max_height, l->max_height, t.height);
+    if (t.band_lines > l->max_band_lines)
+      return refuse(st, FrameLimit::max_band_lines, l->max_band_lines, t.band_lines);
+    if (s.object_count > l->max_objects)
+      return refuse(st, FrameLimit::max_objects, l->max_objects, s.object_count);
+    const uint32_t bytes = (bits_per_pixel(t.format) + 7u) / 8u;
+    if (bytes > l->max_bytes_per_pixel)
+      return refuse(st, FrameLimit::max_bytes_per_pixel, l->max_bytes_per_pixel, bytes);
   }
   uint32_t verts = 0, tris = 0;
   for (uint16_t o = 0; o < s.object_count; ++o) {
     const SceneObject& so = s.objects[o];
-    if (so.mesh == nullptr || so.material == nullptr) return false;
-    if (so.mesh->vertex_count > 0 && so.mesh->positions == nullptr) return false;
-    if (so.mesh->triangle_count > 0 && so.mesh->triangles == nullptr) return false;
-    if (so.mesh->triangle_count > kMaxTotalTriangles) return false;
+    if (so.mesh == nullptr || so.material == nullptr) return refuse(st, FrameLimit::scene);
+    if (so.mesh->vertex_count > 0 && so.mesh->positions == nullptr) return refuse(st, FrameLimit::scene);
+    if (so.mesh->triangle_count > 0 && so.mesh->triangles == nullptr) return refuse(st, FrameLimit::scene);
+    if (so.mesh->triangle_count > kMaxTotalTriangles) return refuse(st, FrameLimit::scene);
     verts += so.mesh->vertex_count;
     tris += so.mesh->triangle_count;
-    if (tris > kMaxTotalTriangles) return false;
+    if (tris > kMaxTotalTriangles) return refuse(st, FrameLimit::max_triangles, kMaxTotalTriangles, tris);
   }
-  if (l != nullptr && (verts > l->max_vertices || tris > l->max_triangles)) return false;
+  if (l != nullptr && verts > l->max_vertices) return refuse(st, FrameLimit::max_vertices, l->max_vertices, verts);
+  if (l != nullptr && tris > l->max_triangles) return refuse(st, FrameLimit::max_triangles, l->max_triangles, tris);
   return true;
 }
 
 }  // namespace
 
+namespace {
+
+// The limits as the renderer uses them. max_active: at most 254 (the x order and the winner
+// line name slots in 8 bits), at least kMaxPieces (a crowded row's group must take any
+// triangle); rows crossed by more entries are rendered in groups (render_crowded_row).
+RendererLimits normalised(RendererLimits l) noexcept {
+  if (l.max_active > 254) l.max_active = 254;
+  if (l.max_active < kMaxPieces) l.max_active = kMaxPieces;
+  if (l.max_objects > 255) l.max_objects = 255;  // ActiveTriangle::object is 8 bits
+  if (l.max_triangles > kMaxTotalTriangles) l.max_triangles = kMaxTotalTriangles;
+  if (l.max_band_lines == 0) l.max_band_lines = 1;
+  return l;
+}
+
+}  // namespace
+
 size_t Renderer::arena_bytes(const RendererLimits& limits) noexcept {
-  return layout_for(limits).total + 8;  // + worst-case alignment of the arena start
+  return layout_for(normalised(limits)).total + 8;  // + worst-case alignment of the arena start
 }
 
 Renderer::Renderer(const RendererLimits& limits, void* arena, size_t arena_size) noexcept
-    : limits_(limits), arena_(static_cast<uint8_t*>(arena)), arena_size_(arena_size), ok_(false) {
-  if (limits_.max_active > 254) limits_.max_active = 254;
-  if (limits_.max_objects > 255) limits_.max_objects = 255;  // ActiveTriangle::object is 8 bits
-  if (limits_.max_triangles > kMaxTotalTriangles) limits_.max_triangles = kMaxTotalTriangles;
-  if (limits_.max_band_lines == 0) limits_.max_band_lines = 1;
+    : limits_(normalised(limits)), arena_(static_cast<uint8_t*>(arena)), arena_size_(arena_size), ok_(false) {
   ok_ = arena_ != nullptr && arena_size_ >= arena_bytes(limits_);
 }
 
@@ -892,11 +1111,12 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   f.st = &st;
   const Layout lay = layout_for(limits_);
   st.ram_bytes = static_cast<uint32_t>(sizeof(Renderer) + lay.total);
-  if (!ok_ || !scene_valid(scene, target, &limits_) ||
-      !make_viewport(scene.camera, target.width, target.height, &f.vp)) {
-    st.frame_refused = true;
-    return false;
+  if (!ok_) {
+    return refuse(st, FrameLimit::arena, static_cast<uint32_t>(arena_ == nullptr ? 0 : arena_size_),
+                  static_cast<uint32_t>(arena_bytes(limits_)));
   }
+  if (!scene_valid(scene, target, &limits_, st)) return false;
+  if (!make_viewport(scene.camera, target.width, target.height, &f.vp)) return refuse(st, FrameLimit::camera);
   FrameInfo info;
   info.width = target.width;
   info.height = target.height;
@@ -945,6 +1165,7 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
 
   if (!sink.begin_frame(info)) {
     st.sink_aborted = true;
+    st.failed_limit = FrameLimit::sink;
     sink.end_frame(false);
     return false;
   }
@@ -954,18 +1175,21 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
     if (y == f.band_end) collect_band(f, y, 0);
     for (;;) {
       for (uint32_t i = y == f.band_begin ? 0u : f.row_end[y - 1]; i < f.row_end[y]; ++i)
-        activate(f, f.pending[i], y);
+        activate(f, f.pending[i], y);  // nothing once the row is crowded
       if (f.row_more == 0) break;
       collect_band(f, y, f.row_more);  // the next part of this row's triangles
     }
-    if (static_cast<uint32_t>(f.n_act) > st.active_peak) st.active_peak = static_cast<uint32_t>(f.n_act);
     uint8_t* line = f.band + static_cast<size_t>(y - band_start) * f.stride;
-    render_row(f, y, line);
-    advance_row(f, y + 1);
+    if (!f.crowded || !render_crowded_row(f, y, line)) {
+      if (static_cast<uint32_t>(f.n_act) > st.active_peak) st.active_peak = static_cast<uint32_t>(f.n_act);
+      render_row(f, y, line);
+      advance_row(f, y + 1);
+    }
     if (y - band_start + 1 == band || y + 1 == f.vp.height) {
       const uint16_t count = static_cast<uint16_t>(y - band_start + 1);
       if (!sink.write_lines(static_cast<uint16_t>(band_start), count, f.band)) {
         st.sink_aborted = true;
+        st.failed_limit = FrameLimit::sink;
         sink.end_frame(false);
         return false;
       }
@@ -982,11 +1206,8 @@ bool geometry_pass(const Scene& scene, const RenderTarget& target, GeometryCallb
   RenderStats& st = stats != nullptr ? *stats : local;
   st = RenderStats{};
   Viewport vp;
-  if (!scene_valid(scene, target, nullptr) ||
-      !make_viewport(scene.camera, target.width, target.height, &vp)) {
-    st.frame_refused = true;
-    return false;
-  }
+  if (!scene_valid(scene, target, nullptr, st)) return false;
+  if (!make_viewport(scene.camera, target.width, target.height, &vp)) return refuse(st, FrameLimit::camera);
   for (uint16_t o = 0; o < scene.object_count; ++o) {
     const SceneObject& so = scene.objects[o];
     const Mesh& mesh = *so.mesh;

@@ -4,7 +4,10 @@
 #include <stdint.h>
 
 namespace fw::app {
-// Largest number of triangles overlapping one row (renderer active list).
+// Largest number of triangles overlapping one row (renderer active list), for the host-side
+// renders of tests/qemu and the bench. The scene apps take theirs from the generated
+// header's kLimits (fixel-scenegen, limits_for); the frame is the same at any max_active
+// (crowded rows are rendered in groups), so the two need not agree.
 constexpr uint16_t kOledMaxActive = 64;    // lm3s6965evb, oled-sphere
 constexpr uint16_t kLcdMaxActive = 128;    // versatilepb, lcd-scene
 constexpr uint16_t kLinesMaxActive = 44;   // micro:bit, S1: active_peak is 42 (141 bytes a slot)

@@ -16,7 +16,6 @@ namespace {
 namespace S = fw::scenes::lcd_scene;
 using namespace fw::versatilepb;
 static_assert(S::kWidth == kLcdWidth && S::kHeight == kLcdHeight, "the scene must match the LCD");
-constexpr uint16_t kMaxActive = fw::app::kLcdMaxActive;
 alignas(8) uint16_t g_frame[kLcdWidth * kLcdHeight];
 alignas(8) uint8_t g_arena[64 * 1024];
 }  // namespace
@@ -24,7 +23,7 @@ alignas(8) uint8_t g_arena[64 * 1024];
 int main() {
   pl110_init(g_frame);
   fixel::FramebufferSink fb(reinterpret_cast<uint8_t*>(g_frame), kLcdWidth, kLcdHeight, S::kFormat, kLcdWidth * 2);
-  const auto limits = fw::scene_limits(S::kWidth, S::kHeight, S::kFormat, S::kObjectCount, S::kVertexCount, S::kTriangleCount, kMaxActive);
+  const fixel::RendererLimits& limits = S::kLimits;  // baked by fixel-scenegen (limits_for)
   const int rc = fw::render_and_report(S::kScene, limits, fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither),
                                        fb, g_arena, sizeof g_arena, "lcd");
   if (rc != 0) return rc;

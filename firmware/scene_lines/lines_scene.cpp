@@ -16,9 +16,6 @@
 namespace {
 namespace S = fw::scenes::s1_sphere;
 
-// Triangles overlapping one row (the stats print active_peak); each slot
-// costs 141 bytes of the 16 KiB (ActiveTriangle, its x-order byte and its span bounds).
-constexpr uint16_t kMaxActive = fw::app::kLinesMaxActive;
 // As much as the 16 KiB allow beside .data, the rest of .bss and the 1 KiB
 // minimum stack the linker script enforces. The app prints what
 // Renderer::arena_bytes() asks for ("FIXEL ARENA need=... have=...") and
@@ -64,7 +61,9 @@ bool render(fixel::Renderer& r, fixel::Shading mode, const char* name) {
 }  // namespace
 
 int main() {
-  auto limits = fw::scene_limits(S::kWidth, S::kHeight, S::kFormat, S::kObjectCount, S::kVertexCount, S::kTriangleCount, kMaxActive);
+  // Baked by fixel-scenegen (limits_for): max_active is S1's active_peak (each slot costs 141
+  // bytes of the 16 KiB: ActiveTriangle, its x-order byte and its span bounds).
+  fixel::RendererLimits limits = S::kLimits;
   // 2 bytes per vertex instead of 4 (culling moves to activation): what lets
   // S1 fit the micro:bit beside the stack; same image and stats.
   limits.compact_cache = true;

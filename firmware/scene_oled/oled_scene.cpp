@@ -49,7 +49,6 @@ class TeeBus final : public fixel::display::Bus {
   fixel::display::Bus& inner_;
 };
 
-constexpr uint16_t kMaxActive = fw::app::kOledMaxActive;
 alignas(8) uint8_t g_arena[24 * 1024];
 }  // namespace
 
@@ -58,7 +57,7 @@ int main() {
   TeeBus bus(board_bus);
   fixel::display::Ssd0323Panel panel(bus);
   if (panel.init() != fixel::display::BusStatus::ok) return 10;
-  const auto limits = fw::scene_limits(S::kWidth, S::kHeight, S::kFormat, S::kObjectCount, S::kVertexCount, S::kTriangleCount, kMaxActive);
+  const fixel::RendererLimits& limits = S::kLimits;  // baked by fixel-scenegen (limits_for)
   const int rc = fw::render_and_report(S::kScene, limits, fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither),
                                        panel, g_arena, sizeof g_arena, "oled");
   if (rc != 0) return rc;

@@ -6,10 +6,30 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "src/limits_for.hpp"
 #include "src/output_files.hpp"
 
 namespace fixel::scenegen {
 namespace {
+
+// The renderer limits the scene needs on its target (host::limits_for, measured on the
+// host), as a constexpr builder like the other structs.
+std::string limits(const host::CoreScene& cs) {
+  const RendererLimits l = host::limits_for(cs);
+  std::ostringstream o;
+  o << "// The renderer limits this scene needs on its target (fixel-scenegen, host_sim's limits_for):\n"
+    << "// exact for the sizes and counts, measured for max_active (the frame's active_peak) and\n"
+    << "// max_pending (every triangle in one pass). An app short of RAM may lower max_pending (more\n"
+    << "// passes) or max_active (crowded rows in groups); the frame stays the same.\n"
+    << "constexpr fixel::RendererLimits make_limits() {\n  fixel::RendererLimits l{};\n"
+    << "  l.max_width = " << l.max_width << ";\n  l.max_height = " << l.max_height << ";\n"
+    << "  l.max_band_lines = " << l.max_band_lines << ";\n  l.max_bytes_per_pixel = " << unsigned{l.max_bytes_per_pixel}
+    << ";\n  l.max_vertices = " << l.max_vertices << ";\n  l.max_triangles = " << l.max_triangles
+    << ";\n  l.max_active = " << l.max_active << ";\n  l.max_pending = " << l.max_pending
+    << ";\n  l.max_objects = " << l.max_objects << ";\n  return l;\n}\n"
+    << "inline constexpr fixel::RendererLimits kLimits = make_limits();\n";
+  return o.str();
+}
 
 std::string q16(Q16_16 v) { return "Q16(" + std::to_string(v.raw) + ")"; }
 std::string q30(Q2_30 v) { return "Q30(" + std::to_string(v.raw) + ")"; }
@@ -152,6 +172,7 @@ std::string emit_scene_header(const host::CoreScene& cs, const std::string& id, 
     o << "};\n";
   }
   o << "inline constexpr uint32_t kVertexCount = " << vertices << ", kTriangleCount = " << triangles << ";\n\n";
+  o << limits(cs) << "\n";
 
   // Camera, lighting (eye space), scene.
   o << "constexpr fixel::Scene make_scene(const fixel::SceneObject* objects) {\n  fixel::Scene s{};\n  s.objects = objects;\n"

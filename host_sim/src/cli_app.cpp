@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "src/commands.hpp"
+#include "src/core_scene.hpp"
 #include "src/errors.hpp"
 
 namespace fixel::host {
@@ -160,6 +161,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       return cmd_bench(bo, out, err);
     }
     if (*panel) return cmd_panel(po, out);
+  } catch (const FrameIncomplete& e) {
+    err << "fixel-sim: frame incomplete: " << e.what() << "\n";
+    return 3;
   } catch (const InputError& e) {
     err << "fixel-sim: error: " << e.what() << "\n";
     return 2;

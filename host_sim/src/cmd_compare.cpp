@@ -48,6 +48,15 @@ SceneReport report(const std::string& path, const Scene& sc, const CompareStats&
   t << "within       0 LSB " << pct(s.pct_within_0) << ", 1 LSB " << pct(s.pct_within_1)
     << ", 2 LSB " << pct(s.pct_within_2) << "\n";
   t << "histogram    " << histogram_text(s) << "   (largest channel error: pixels)\n";
+  // Coverage the core lost to its limits first (render_fixed throws FrameIncomplete for a
+  // frame the core did not complete; a dropped triangle would show here): only then is the
+  // reference's own snapping a possible cause of a coverage difference.
+  const auto dropped = fq.stats.find("capacity_dropped");
+  const long lost = dropped == fq.stats.end() ? 0 : dropped->second;
+  if (lost > 0)
+    throw std::runtime_error(path + ": the core dropped " + std::to_string(lost) +
+                             " triangles (capacity): coverage is incomplete, not a snapping difference");
+  t << "limits       the core's frame is complete (no triangle dropped, every line delivered)\n";
   t << "geometry     the reference rasterises the core's snapped vertices; its own double snapping "
        "would cover "
     << own_geometry_diff << " pixels differently\n";

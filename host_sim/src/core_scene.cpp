@@ -167,21 +167,30 @@ std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat fo
   return cs;
 }
 
+namespace {
+
+std::string failure_text(const fixel::RenderStats& st) {
+  char text[160];
+  fixel::describe_failure(st, text, sizeof text);
+  return text;
+}
+
+}  // namespace
+
+FrameIncomplete::FrameIncomplete(const fixel::RenderStats& st)
+    : std::runtime_error(failure_text(st)), stats(st) {}
+
 fixel::RenderStats render_core_to(const CoreScene& cs, fixel::LineSink& sink) {
   std::vector<std::uint8_t> arena(fixel::Renderer::arena_bytes(cs.limits));
   fixel::Renderer renderer(cs.limits, arena.data(), arena.size());
-  if (!renderer.ok()) throw std::runtime_error("core renderer: arena too small for the limits");
   fixel::RenderStats st{};
-  renderer.render(cs.scene, cs.target, sink, &st);
-  if (st.frame_refused)
-    throw InputError("the core refused the frame (outside its limits or safe ranges)");
+  if (!renderer.render(cs.scene, cs.target, sink, &st)) throw FrameIncomplete(st);
   return st;
 }
 
 CoreFrame::CoreFrame(const CoreScene& cs) : cs_(cs) {
   arena_.resize(fixel::Renderer::arena_bytes(cs.limits));
   renderer_ = std::make_unique<fixel::Renderer>(cs.limits, arena_.data(), arena_.size());
-  if (!renderer_->ok()) throw std::runtime_error("core renderer: arena too small for the limits");
   const size_t stride = fixel::line_bytes(cs.target.format, cs.target.width);
   pixels_.assign(stride * cs.target.height, 0);
   sink_ = std::make_unique<fixel::FramebufferSink>(pixels_.data(), cs.target.width,
@@ -192,11 +201,7 @@ fixel::RenderStats CoreFrame::render(fixel::PixelRgb8 background) {
   fixel::Scene s = cs_.scene;
   s.background = background;
   fixel::RenderStats st{};
-  const bool ok = renderer_->render(s, cs_.target, *sink_, &st);
-  if (!ok || st.frame_refused || st.sink_aborted)
-    throw InputError(cs_.scene.object_count
-                         ? "the core refused the frame (outside its limits or safe ranges)"
-                         : "the core refused the frame");
+  if (!renderer_->render(s, cs_.target, *sink_, &st)) throw FrameIncomplete(st);
   return st;
 }
 

@@ -129,17 +129,26 @@ TEST_CASE("zero-length normals fall back to the face normal, counted") {
   CHECK(g.pixels == good.pixels);
 }
 
-TEST_CASE("more active triangles than the capacity are dropped and counted, never overrun") {
+TEST_CASE("more active triangles than the capacity are rendered in groups: the same frame") {
   S1 s1(Shading::gouraud, 64);
   RenderTarget t = target();
   t.width = 64;
   t.height = 64;
+  RendererLimits wide;
+  wide.max_active = 254;
+  const Frame all = render(s1.scene, t, wide);
+  REQUIRE(all.ok);
   RendererLimits lim;
-  lim.max_active = 4;
+  lim.max_active = 4;  // raised to kMaxPieces (7): still far below the rows' needs
   const Frame f = render(s1.scene, t, lim);
   REQUIRE(f.ok);
-  CHECK(f.stats.capacity_dropped > 0);
-  CHECK(f.stats.active_peak <= 4u);
+  CHECK(f.stats.capacity_dropped == 0);
+  CHECK(f.stats.active_peak > 7u);  // the rows' needs, not the list's size
+  CHECK(f.stats.active_peak == all.stats.active_peak);
+  CHECK(f.stats.pixels_covered == all.stats.pixels_covered);
+  CHECK(f.stats.pixels_shaded == f.stats.pixels_covered);
+  CHECK(f.pixels == all.pixels);
+  CHECK(f.stats.failed_limit == FrameLimit::none);
   check_accounting(f.stats);
 }
 
@@ -157,6 +166,12 @@ TEST_CASE("frames the limits or the camera cannot hold are refused before any ou
   RenderStats st;
   CHECK_FALSE(r.render(s.scene, target(), sink, &st));
   CHECK(st.frame_refused);
+  CHECK(st.failed_limit == FrameLimit::max_width);
+  CHECK(st.limit_value == 20u);
+  CHECK(st.needed == target().width);
+  char text[96];
+  describe_failure(st, text, sizeof text);
+  CHECK(std::string(text) == "max_width is 20, the scene needs " + std::to_string(target().width));
   CHECK(sink.begins == 0);
   // Too small an arena.
   Renderer small(lim, arena.data(), arena.size() / 2);
@@ -165,12 +180,22 @@ TEST_CASE("frames the limits or the camera cannot hold are refused before any ou
   t20.width = 20;
   CHECK_FALSE(small.render(s.scene, t20, sink, &st));
   CHECK(st.frame_refused);
+  CHECK(st.failed_limit == FrameLimit::arena);
+  CHECK(st.limit_value == arena.size() / 2);
+  CHECK(st.needed == Renderer::arena_bytes(lim));
+  describe_failure(st, text, sizeof text);
+  CHECK(std::string(text) == "the arena is " + std::to_string(arena.size() / 2) + " bytes, the limits need " +
+                                 std::to_string(Renderer::arena_bytes(lim)));
+  char tiny[8];
+  CHECK(describe_failure(st, tiny, sizeof tiny) == 7u);  // truncated, terminated
+  CHECK(std::string(tiny) == "the are");
   // Bad cameras: near <= 0, far <= near; a missing material; too many vertices.
   Renderer ok(lim, arena.data(), arena.size());
   Scene bad = s.scene;
   bad.camera.near_plane = Q16_16::zero();
   CHECK_FALSE(ok.render(bad, t20, sink, &st));
   CHECK(st.frame_refused);
+  CHECK(st.failed_limit == FrameLimit::camera);
   bad = s.scene;
   bad.camera.far_plane = bad.camera.near_plane;
   CHECK_FALSE(ok.render(bad, t20, sink, &st));
@@ -179,10 +204,14 @@ TEST_CASE("frames the limits or the camera cannot hold are refused before any ou
   bad = s.scene;
   bad.objects = &no_mat;
   CHECK_FALSE(ok.render(bad, t20, sink, &st));
+  CHECK(st.failed_limit == FrameLimit::scene);
   s.pos.push_back(s.pos[0]);
   s.refresh();
   CHECK_FALSE(ok.render(s.scene, t20, sink, &st));
   CHECK(st.frame_refused);
+  CHECK(st.failed_limit == FrameLimit::max_vertices);
+  CHECK(st.limit_value == 4u);
+  CHECK(st.needed == 5u);
   CHECK(sink.begins == 0);
 }
 
@@ -200,6 +229,7 @@ TEST_CASE("a sink that fails stops the frame") {
   RenderStats st;
   CHECK_FALSE(r.render(s.scene, target(), sink, &st));
   CHECK(st.sink_aborted);
+  CHECK(st.failed_limit == FrameLimit::sink);
   CHECK(sink.ends == 1);
   CHECK_FALSE(sink.last_ok);
   CHECK(sink.bands.size() == 11);  // lines 0..10, the last one refused

@@ -1,11 +1,35 @@
 // Render statistics and diagnostics of one frame.
-// Owns: RenderStats. The first seven names are the ones every tool prints (issue 4);
-// the diagnostics count bad input that was skipped or refused, never undefined behaviour.
+// Owns: RenderStats, FrameLimit (why a frame was not completed) and describe_failure. The
+// first seven names are the ones every tool prints; the diagnostics count bad input that
+// was skipped or refused, never undefined behaviour.
 #pragma once
 
+#include <stddef.h>
 #include <stdint.h>
 
 namespace fixel {
+
+// Why Renderer::render returned false (none when it returned true). The limits are
+// RendererLimits' fields; RenderStats::limit_value is the field's value and ::needed what
+// the frame needs.
+enum class FrameLimit : uint8_t {
+  none,
+  arena,            // the arena is limit_value bytes, the limits need `needed`
+  max_width,        // target width
+  max_height,       // target height
+  max_band_lines,   // target band_lines
+  max_bytes_per_pixel,  // bytes per pixel of the target's format
+  max_objects,      // scene objects
+  max_vertices,     // sum of vertex_count
+  max_triangles,    // sum of triangle_count (at most 65534 in any case)
+  target,           // zero width, height or band_lines, or an unknown format
+  scene,            // a null mesh, material or array, or an object of over 65534 triangles
+  camera,           // the camera (focal length, near/far) is outside the safe ranges
+  sink,             // the line sink refused the frame or a line
+};
+
+// The name of a FrameLimit ("max_vertices", ...).
+const char* frame_limit_name(FrameLimit l) noexcept;
 
 struct RenderStats {
   uint32_t triangles_in = 0;       // triangles submitted (all objects)
@@ -21,11 +45,21 @@ struct RenderStats {
   uint32_t bad_index = 0;          // triangle with an index >= vertex_count: skipped
   uint32_t degenerate = 0;         // zero screen area (subset of triangles_culled)
   uint32_t zero_normals = 0;       // vertex normal of length 0: face normal used instead
-  uint32_t capacity_dropped = 0;   // active list full: triangle skipped
-  uint32_t active_peak = 0;        // largest number of active triangles on one line
+  uint32_t capacity_dropped = 0;   // always 0: rows that overflow the active list are
+                                   // rendered in groups (kept for the tools that print it)
+  uint32_t active_peak = 0;        // most active-list entries one row needs (triangles and
+                                   // clip pieces crossing it; max_active >= this: no row is
+                                   // rendered in groups)
   bool frame_refused = false;      // too many vertices/triangles for the arena, bad target,
                                    // bad camera: nothing was rendered or sent
   bool sink_aborted = false;       // the line sink returned false
+  FrameLimit failed_limit = FrameLimit::none;  // why render() returned false
+  uint32_t limit_value = 0;        // that limit's value (arena: its bytes)
+  uint32_t needed = 0;             // what the frame needs of it
 };
+
+// One line (no newline) for a frame that failed, into buf (always terminated when n > 0),
+// e.g. "max_vertices is 1000, the scene needs 1106". Returns its length (truncated to n - 1).
+size_t describe_failure(const RenderStats& s, char* buf, size_t n) noexcept;
 
 }  // namespace fixel

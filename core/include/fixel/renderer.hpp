@@ -20,6 +20,11 @@
 //     pixel into the depth and winner lines first and then each run is shaded, so every
 //     covered pixel is shaded exactly once; gaps get the background. Finished rows are
 //     packed into the band buffer and handed to the LineSink.
+//     A row that more entries cross than max_active holds is rendered in groups from a scan of
+//     the triangle list (depths of all groups into the depth line, then each pixel shaded
+//     from its winner's group): the same frame at any max_active, slower on such rows only.
+//     While rows stay crowded each is rebuilt that way; the first that fits again continues
+//     with the ordinary active list.
 //
 // Renderer RAM (ram_bytes in the stats; all of it in the caller's arena, no heap):
 //   sizeof(Renderer)
@@ -74,7 +79,10 @@ struct RendererLimits {
   uint8_t max_bytes_per_pixel = 4;  // sizes the band buffer (4 covers every format)
   uint32_t max_vertices = 0;        // sum of vertex_count over the scene's objects
   uint32_t max_triangles = 0;       // sum of triangle_count, at most 65534
-  uint16_t max_active = 48;         // triangles overlapping one row, at most 254
+  // Active-list entries (triangles and clip pieces crossing one row), 141 bytes each; used as
+  // at most 254 and at least 7 (kMaxPieces). A row needing more is rendered in groups (slower,
+  // the same image); RenderStats::active_peak is what the busiest row needed.
+  uint16_t max_active = 48;
   // Triangles collected per pass over the triangle list (the pending list, 2 bytes each);
   // 0: max_triangles, one pass. A smaller list costs more passes (each one re-reads every
   // triangle's screen vertices), never a different image. Raised to max_active if below.
@@ -122,9 +130,11 @@ class Renderer {
   // `arena` must stay valid while the renderer is used; 8-byte alignment is not required.
   Renderer(const RendererLimits& limits, void* arena, size_t arena_size) noexcept;
 
-  // Renders one frame into `sink`. Returns true when every line was delivered. A frame the
-  // limits cannot hold (size, vertex or triangle counts, bad camera) is refused before
-  // anything is sent (stats->frame_refused). `stats` may be null.
+  // Renders one frame into `sink`. Returns true when every line was delivered, complete
+  // (nothing is dropped for lack of room). A frame the limits cannot hold (size, vertex or
+  // triangle counts, the arena, a bad camera) is refused before anything is sent
+  // (stats->frame_refused; stats->failed_limit, limit_value and needed say which limit and
+  // what the frame needs). `stats` may be null.
   bool render(const Scene& scene, const RenderTarget& target, LineSink& sink,
               RenderStats* stats) noexcept;
 
