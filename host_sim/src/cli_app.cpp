@@ -61,6 +61,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       "pixel format: rgb888, rgb565, rgb565_le, bgr565, rgb666, xrgb8888, grey4, mono1 ...");
   render->add_option("--shading", sh, "override every object's shading: flat, gouraud, phong");
   render->add_flag("--stats", ro.stats, "print the render statistics");
+  render->add_option("--limit", ro.limits, "a core limit instead of the generous default (repeatable), e.g. max_vertices=1000; a frame it cannot hold fails (exit 3)");
   render->add_flag("--json", ro.json, "print the statistics as one JSON object");
   render->footer(
       "Examples:\n"
@@ -79,6 +80,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   compare->add_option("--format", fmt,
                       "also count pixels identical to the reference quantised to this format");
   compare->add_option("--shading", sh, "override every object's shading: flat, gouraud, phong");
+  compare->add_option("--limit", co.limits, "a core limit instead of the generous default (repeatable), e.g. max_vertices=1000; a frame it cannot hold fails (exit 3)");
   compare->add_flag("--json", co.json,
                     "print the figures as one JSON object (an array for several scenes)");
   compare->footer(
@@ -119,6 +121,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   panel->add_option("--board", po.board, "board: " + panel_board_list())->required();
   panel->add_option("--out", po.out, "PNG of what the panel shows (default panel.png)");
   panel->add_flag("--json", po.json, "print the transfer statistics as JSON");
+  panel->add_option("--limit", po.limits, "a core limit instead of the generous default (repeatable), e.g. max_vertices=1000; a frame it cannot hold fails (exit 3)");
   panel->footer(
       "Examples:\n"
       "  fixel-sim panel --scene host_sim/scenes/s1-sphere.json --board rpi-st7789-240x240 --out "

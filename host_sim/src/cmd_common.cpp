@@ -4,12 +4,18 @@
 #include <iostream>
 
 #include "src/commands.hpp"
+#include "src/limits_for.hpp"
 
 namespace fixel::host {
 
 void apply_overrides(LoadedScene& ls, const CommonOptions& o) {
   if (o.shading) override_shading(ls.scene, *o.shading);
   if (o.format) ls.scene.format = *o.format;
+  apply_limits(ls, o.limits);
+}
+
+void apply_limits(LoadedScene& ls, const std::vector<std::string>& limits) {
+  for (const auto& l : limits) ls.limit_overrides.push_back(parse_limit(l));
 }
 
 Progress::Progress(std::ostream& err, size_t total)

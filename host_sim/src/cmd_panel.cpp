@@ -77,6 +77,7 @@ int cmd_panel(const PanelOptions& o, std::ostream& out) {
     throw std::runtime_error("board " + o.board + ": panel init failed on the simulated link");
 
   LoadedScene ls = load_scene_and_meshes(o.scene);
+  apply_limits(ls, o.limits);
   ls.scene.width = panel.width();
   ls.scene.height = panel.height();
   ls.scene.format = panel.format();

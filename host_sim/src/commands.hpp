@@ -16,6 +16,7 @@ namespace fixel::host {
 struct CommonOptions {
   std::optional<PixelFormat> format;  // --format
   std::optional<Shading> shading;     // --shading
+  std::vector<std::string> limits;    // --limit NAME=VALUE (the core's RendererLimits)
   bool json = false;
 };
 
@@ -42,6 +43,7 @@ int cmd_bench(const BenchOptions& o, std::ostream& out, std::ostream& err);
 
 struct PanelOptions {
   std::string scene, board, out = "panel.png";
+  std::vector<std::string> limits;  // --limit NAME=VALUE
   bool json = false;
 };
 int cmd_panel(const PanelOptions& o, std::ostream& out);
@@ -65,7 +67,9 @@ class Progress {
   bool active_;
 };
 
-// Applies --format / --shading to a loaded scene.
+// Applies --format / --shading / --limit to a loaded scene.
 void apply_overrides(LoadedScene& ls, const CommonOptions& o);
+// Applies --limit NAME=VALUE options (throws InputError for a bad one).
+void apply_limits(LoadedScene& ls, const std::vector<std::string>& limits);
 
 }  // namespace fixel::host

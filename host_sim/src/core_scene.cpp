@@ -8,6 +8,7 @@
 #include "fixel/host_convert.hpp"
 #include "reference/scene_ref.hpp"
 #include "src/errors.hpp"
+#include "src/limits_for.hpp"
 
 namespace fixel::host {
 namespace {
@@ -164,6 +165,7 @@ std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat fo
   cs->limits.max_triangles = static_cast<std::uint32_t>(triangles);
   cs->limits.max_active = 254;  // the host has RAM to spare; the MCU builds size this tightly
   cs->limits.max_objects = static_cast<std::uint16_t>(std::max<size_t>(1, cs->objects.size()));
+  for (const auto& [name, value] : ls.limit_overrides) set_limit(cs->limits, name, value);
   return cs;
 }
 

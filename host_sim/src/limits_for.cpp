@@ -1,9 +1,12 @@
 #include "src/limits_for.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <limits>
 #include <vector>
 
 #include "fixel/checksum_sink.hpp"
+#include "src/errors.hpp"
 
 namespace fixel::host {
 
@@ -37,6 +40,51 @@ fixel::RendererLimits limits_for(const fixel::Scene& scene, const fixel::RenderT
   // full screen cache those are exactly the drawn ones).
   l.max_pending = static_cast<std::uint16_t>(std::max<std::uint32_t>(1, st.triangles_drawn));
   return l;
+}
+
+namespace {
+
+template <class T>
+void set_field(T& field, const std::string& name, long value) {
+  if (value < 0 || static_cast<unsigned long>(value) > std::numeric_limits<T>::max())
+    throw InputError("--limit " + name + ": " + std::to_string(value) + " is outside 0.." +
+                     std::to_string(static_cast<unsigned long>(std::numeric_limits<T>::max())));
+  field = static_cast<T>(value);
+}
+
+}  // namespace
+
+void set_limit(fixel::RendererLimits& l, const std::string& name, long value) {
+  if (name == "max_width") return set_field(l.max_width, name, value);
+  if (name == "max_height") return set_field(l.max_height, name, value);
+  if (name == "max_band_lines") return set_field(l.max_band_lines, name, value);
+  if (name == "max_bytes_per_pixel") return set_field(l.max_bytes_per_pixel, name, value);
+  if (name == "max_vertices") return set_field(l.max_vertices, name, value);
+  if (name == "max_triangles") return set_field(l.max_triangles, name, value);
+  if (name == "max_active") return set_field(l.max_active, name, value);
+  if (name == "max_pending") return set_field(l.max_pending, name, value);
+  if (name == "max_objects") return set_field(l.max_objects, name, value);
+  if (name == "shade_cache") return set_field(l.shade_cache, name, value);
+  if (name == "compact_cache") {
+    if (value != 0 && value != 1) throw InputError("--limit compact_cache: expected 0 or 1");
+    l.compact_cache = value == 1;
+    return;
+  }
+  throw InputError("--limit " + name +
+                   ": unknown limit (expected max_width, max_height, max_band_lines, max_bytes_per_pixel, "
+                   "max_vertices, max_triangles, max_active, max_pending, max_objects, shade_cache, compact_cache)");
+}
+
+std::pair<std::string, long> parse_limit(const std::string& text) {
+  const size_t eq = text.find('=');
+  char* end = nullptr;
+  const std::string value = eq == std::string::npos ? "" : text.substr(eq + 1);
+  const long v = value.empty() ? -1 : std::strtol(value.c_str(), &end, 10);
+  if (eq == std::string::npos || value.empty() || *end != '\0')
+    throw InputError("--limit " + text + ": expected NAME=VALUE, e.g. max_active=48");
+  fixel::RendererLimits probe;
+  set_limit(probe, text.substr(0, eq), v);  // checks the name and the range now
+  return {text.substr(0, eq), v};
 }
 
 }  // namespace fixel::host

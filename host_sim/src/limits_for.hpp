@@ -8,12 +8,24 @@
 // its default and the screen cache is the full one.
 #pragma once
 
+#include <string>
+#include <utility>
+
 #include "fixel/renderer.hpp"
 #include "src/core_scene.hpp"
 
 namespace fixel::host {
 
 fixel::RendererLimits limits_for(const fixel::Scene& scene, const fixel::RenderTarget& target);
+
+// Sets the RendererLimits field called `name` (max_width, max_height, max_band_lines,
+// max_bytes_per_pixel, max_vertices, max_triangles, max_active, max_pending, max_objects,
+// shade_cache, compact_cache) to `value`; throws InputError for another name or a value out
+// of the field's range.
+void set_limit(fixel::RendererLimits& l, const std::string& name, long value);
+// "NAME=VALUE" (fixel-sim --limit) as a pair for LoadedScene::limit_overrides, checked by
+// set_limit; throws InputError naming the option.
+std::pair<std::string, long> parse_limit(const std::string& text);
 inline fixel::RendererLimits limits_for(const CoreScene& cs) { return limits_for(cs.scene, cs.target); }
 
 }  // namespace fixel::host

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "src/compare.hpp"
@@ -25,6 +26,9 @@ struct LoadedScene {
   // holds, in double (dequantised), for the reference renderer.
   std::vector<std::shared_ptr<const CoreMesh>> core_meshes;
   std::vector<std::shared_ptr<const Mesh>> meshes;
+  // Core limits to use instead of make_core_scene's generous ones (fixel-sim --limit
+  // NAME=VALUE; set_limit in limits_for.hpp names them), in order.
+  std::vector<std::pair<std::string, long>> limit_overrides;
 };
 
 // Loads a scene file and builds its meshes (identical mesh specs share one
