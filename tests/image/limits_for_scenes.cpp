@@ -1,7 +1,8 @@
 // limits_for (host_sim/src/limits_for.hpp) on every shipped scene (host_sim/scenes/*.json,
 // firmware/scenes/*.json): its limits render the frame completely (render() true, nothing
-// dropped, the same frame as with host_sim's generous limits, no row rendered in groups),
-// and its exact limits are tight: one less fails the frame, naming that limit and the value.
+// dropped, the same frame as with host_sim's generous limits, no row rendered in groups;
+// at max_active 8 the same frame again, in groups), and its exact limits are tight: one less
+// fails the frame, naming that limit and the value.
 #include <filesystem>
 #include <iostream>
 
@@ -65,6 +66,17 @@ void check_scene(const fs::path& path) {
   CHECK(fit.max_width == cs->target.width);
   CHECK(fit.max_height == cs->target.height);
   CHECK(fit.max_objects == cs->scene.object_count);
+  // Far fewer slots than the busiest row needs (clipped pieces too, near-clip.json): rows in
+  // groups, the same frame; with the compact cache as well.
+  for (const bool compact : {false, true}) {
+    fixel::RendererLimits crowded = fit;
+    crowded.max_active = 8;
+    crowded.compact_cache = compact;
+    fixel::RenderStats cst{};
+    CHECK(frame_at(*cs, crowded, &cst) == want);
+    CHECK(cst.triangles_drawn == wide.triangles_drawn);
+    CHECK(cst.pixels_shaded == cst.pixels_covered);
+  }
   check_tight(*cs, fit, &fixel::RendererLimits::max_vertices, fixel::FrameLimit::max_vertices);
   check_tight(*cs, fit, &fixel::RendererLimits::max_triangles, fixel::FrameLimit::max_triangles);
 }
