@@ -876,27 +876,43 @@ void clear_slots(Frame& f) noexcept {
   f.free_hint = 0;
 }
 
-// Can triangle g (first row <= y) still have row y? Exact from the cached rows when its
-// vertices need no clipping; otherwise yes (activation then skips its pieces off the row).
-bool may_cross(const Frame& f, uint32_t g, int32_t y) noexcept {
-  uint16_t o = 0;
-  while (o + 1 < f.scene->object_count && f.obj[o + 1].tbase <= g) ++o;
-  const ObjectFrame& of = f.obj[o];
-  const MeshTriangle& tri = f.scene->objects[o].mesh->triangles[g - of.tbase];
-  ScreenTriangle rows{};
+// Can triangle `tri` of the scanned object have row y? From its cached rows when its
+// vertices need no clipping (exact: the rows row_range gives); otherwise yes (first_row_of
+// and the activation decide, and activation skips its pieces off the row).
+__attribute__((always_inline)) inline bool may_have_row(const ObjectScan& os, const MeshTriangle& tri, int32_t y) noexcept {
+  int32_t ys[3];
   for (int k = 0; k < 3; ++k) {
-    const uint32_t gv = of.vbase + tri.v[k];
-    if (f.cache != nullptr) {
-      if (f.cache[gv].x_q4 == kNeedsClip) return true;
-      rows.v[k].y_q4 = f.cache[gv].y_q4;
+    if (os.cache != nullptr) {
+      if (os.cache[tri.v[k]].x_q4 == kNeedsClip) return true;
+      ys[k] = os.cache[tri.v[k]].y_q4;
     } else {
-      if (f.cache_y[gv] == kNeedsClip) return true;
-      rows.v[k].y_q4 = f.cache_y[gv];
+      if (os.cache_y[tri.v[k]] == kNeedsClip) return true;
+      ys[k] = os.cache_y[tri.v[k]];
     }
   }
+  const int32_t lo = ys[0] < ys[1] ? (ys[0] < ys[2] ? ys[0] : ys[2]) : (ys[1] < ys[2] ? ys[1] : ys[2]);
+  const int32_t hi = ys[0] > ys[1] ? (ys[0] > ys[2] ? ys[0] : ys[2]) : (ys[1] > ys[2] ? ys[1] : ys[2]);
   int32_t y0 = 0, y1 = 0;
-  row_range(rows, &y0, &y1);
-  return y < y1;
+  centres_in(lo, hi, &y0, &y1);
+  return y0 <= y && y < y1;
+}
+
+// scan_triangles for one row: fn(global index, first row) for the triangles that survive
+// culling and may have row y, in submission order, counting into f.uncounted. The cached
+// rows reject most triangles before first_row_of's culling.
+template <class Fn>
+void scan_row(Frame& f, int32_t y, Fn fn) {
+  for (uint16_t o = 0; o < f.scene->object_count; ++o) {
+    const ObjectFrame& of = f.obj[o];
+    const ObjectScan os{&f.scene->objects[o], &of, f.cache != nullptr ? f.cache + of.vbase : nullptr,
+                        f.cache_y != nullptr ? f.cache_y + of.vbase : nullptr};
+    const Mesh& mesh = *os.so->mesh;
+    for (uint32_t t = 0; t < mesh.triangle_count; ++t) {
+      if (!indices_ok(mesh, mesh.triangles[t]) || !may_have_row(os, mesh.triangles[t], y)) continue;
+      int32_t fr = 0;
+      if (first_row_of(f, os, t, f.uncounted, &fr) && fr <= y) fn(of.tbase + t, fr);
+    }
+  }
 }
 
 // Activates, at row y, every piece that has row y, in submission order: a scan of the
@@ -907,8 +923,7 @@ template <class Group>
 void activate_row(Frame& f, int32_t y, bool count, Group group) {
   f.rescan = true;
   RenderStats* const real = f.st;
-  scan_triangles(f, false, [&](uint32_t g, int32_t fr) {
-    if (fr > y || !may_cross(f, g, y)) return;
+  scan_row(f, y, [&](uint32_t g, int32_t fr) {
     f.st = count && fr == y && g >= f.count_from ? real : &f.uncounted;
     for (;;) {
       f.no_room = false;

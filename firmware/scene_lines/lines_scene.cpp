@@ -26,7 +26,7 @@ namespace S = fw::scenes::s1_sphere;
 // bit-exact while the micro:bit build is short of RAM.
 constexpr size_t kArenaBytes = 64 * 1024;
 #else
-constexpr size_t kArenaBytes = 13384;
+constexpr size_t kArenaBytes = 13104;  // Renderer::arena_bytes(limits) on the M0, max_active 42
 #endif
 alignas(8) uint8_t g_arena[kArenaBytes];
 
