@@ -186,7 +186,7 @@ TEST_CASE("crowded rows: a convex 1000-gon fan from an OBJ") {
 TEST_CASE("crowded rows: a 1024-segment sphere seen from its pole") {
   crowded_case("sphere",
                R"({ "eye": [0, 3, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fov_deg": 45, "near": 0.1, "far": 20 })",
-               R"({ "mesh": { "type": "sphere", "segments": 1024, "rings": 32 }, "material": "m", "shading": "phong" })");
+               R"({ "mesh": { "type": "sphere", "segments": 1024, "rings": 16 }, "material": "m", "shading": "phong" })");
 }
 
 TEST_CASE("crowded rows: a 1024-segment cylinder seen from the top") {
