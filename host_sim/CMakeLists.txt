@@ -1,14 +1,21 @@
-# host_sim: everything that runs only on the host.
+# host_sim: everything that runs only on the host, in layers (each uses only
+# those above it in this list, and the core):
+#   model/      the scene model: scene files, meshes (procedural + OBJ), view
+#               matrices, eye-space lights, double <-> fixed  -> fixel_scene_model
 #   reference/  the double-precision reference (lighting and renderer)
-#   src/        scenes, meshes, image I/O, comparison         -> fixel_host
-#   devsim/     device simulators (panels, FT232H, GUD)       -> fixel_devsim
+#   src/        the fixed path, image I/O, comparison, the commands -> fixel_host
+#   devsim/     device simulators (panels, FT232H, GUD): core only -> fixel_devsim
+#   show/       boards made real or simulated, fixel-show, the panel command
 #   cli/        the fixel-sim command line                    -> fixel-sim
 # Include paths are relative to host_sim/, e.g. #include "reference/..." .
-fixel_glob_library(fixel_reference ${CMAKE_CURRENT_SOURCE_DIR}/reference LINK fixel::core)
+# cmake/check-layers.cmake (test unit.layers) checks the include directions.
+fixel_glob_library(fixel_scene_model ${CMAKE_CURRENT_SOURCE_DIR}/model
+  LINK fixel::core nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
+fixel_glob_library(fixel_reference ${CMAKE_CURRENT_SOURCE_DIR}/reference LINK fixel::fixel_scene_model)
 fixel_glob_library(fixel_devsim ${CMAKE_CURRENT_SOURCE_DIR}/devsim LINK fixel::core)
 fixel_glob_library(fixel_host ${CMAKE_CURRENT_SOURCE_DIR}/src
-  LINK fixel::core fixel::fixel_reference fixel::fixel_devsim PNG::PNG ZLIB::ZLIB
-       nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader CLI11::CLI11)
+  LINK fixel::core fixel::fixel_scene_model fixel::fixel_reference PNG::PNG ZLIB::ZLIB
+       nlohmann_json::nlohmann_json)
 # The sheet's bitmap font: a Linux console font from Debian's console-setup-linux.
 set(FIXEL_CONSOLEFONT_DIR "/usr/share/consolefonts" CACHE PATH "Directory of PSF console fonts")
 if(TARGET fixel_host)
@@ -22,13 +29,19 @@ endif()
 # generators) add themselves as dependencies of this target.
 add_custom_target(fixel_host_tools)
 
-file(GLOB FIXEL_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-if(FIXEL_SIM_SOURCES)
-  add_executable(fixel-sim ${FIXEL_SIM_SOURCES})
-  target_compile_options(fixel-sim PRIVATE ${FIXEL_HOST_FLAGS})
-  target_link_libraries(fixel-sim PRIVATE fixel::fixel_host CLI11::CLI11)
-  # Board transports are linked in boards/CMakeLists.txt once they exist.
-endif()
+# Above fixel_host: the programs that compose it with the boards (boards/ is
+# configured before host_sim/). show/: fixel-show and the panel command.
+add_subdirectory(show)
+
+# cli/: fixel-sim. run_cli (cli_app.cpp) is a library so that the tests drive it.
+add_library(fixel_sim_cli STATIC cli/cli_app.cpp)
+target_include_directories(fixel_sim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(fixel_sim_cli PRIVATE ${FIXEL_HOST_FLAGS})
+target_link_libraries(fixel_sim_cli PUBLIC fixel::fixel_host fixel::fixel_sim_panel CLI11::CLI11)
+add_library(fixel::fixel_sim_cli ALIAS fixel_sim_cli)
+add_executable(fixel-sim cli/main.cpp)
+target_compile_options(fixel-sim PRIVATE ${FIXEL_HOST_FLAGS})
+target_link_libraries(fixel-sim PRIVATE fixel_sim_cli)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt AND FIXEL_WITH_BENCH)
   add_subdirectory(bench)

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <string>
 
-#include "fixel/host_convert.hpp"
+#include "model/errors.hpp"
+#include "model/fixed_convert.hpp"
 #include "src/core_scene.hpp"
-#include "src/errors.hpp"
 
 int main(int argc, char** argv) {
   using namespace fixel;

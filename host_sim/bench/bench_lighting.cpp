@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "fixel/host_convert.hpp"
 #include "fixel/lighting.hpp"
 #include "fixel/lighting_fast.hpp"
+#include "model/fixed_convert.hpp"
 #include "reference/lighting_ref.hpp"
 #include "src/accuracy.hpp"
 

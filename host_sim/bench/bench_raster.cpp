@@ -10,9 +10,9 @@
 
 #include <vector>
 
-#include "fixel/host_convert.hpp"
 #include "fixel/renderer.hpp"
 #include "fixel/spec_table.hpp"
+#include "model/fixed_convert.hpp"
 
 namespace {
 

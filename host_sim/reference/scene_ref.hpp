@@ -11,12 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "model/mesh.hpp"
+#include "model/scene.hpp"
+#include "model/view.hpp"
 #include "reference/lighting_ref.hpp"
-#include "src/mesh.hpp"
-#include "src/scene.hpp"
 
 namespace fixel::ref {
 
+using host::Mat4d;
 using host::Rgbd;
 using host::Vec3d;
 
@@ -26,10 +28,10 @@ using LightingFn = std::function<Rgbd(const host::Material&, const Vec3d& n, con
 
 // Builds the scene's lighting function (lights moved into eye space, viewer
 // infinite or local as the scene says) on top of h1's lighting_ref.
-LightingFn scene_lighting(const host::Scene& scene, const std::array<double, 16>& view);
+LightingFn scene_lighting(const host::Scene& scene, const Mat4d& view);
 // The conversions scene_lighting uses (lights into eye space by `view`).
 RefMaterial ref_material(const host::Material& m);
-RefEnv ref_environment(const host::Scene& scene, const std::array<double, 16>& view);
+RefEnv ref_environment(const host::Scene& scene, const Mat4d& view);
 
 // One rasterised triangle as a geometry pass reports it: the source triangle
 // (object, face), its snapped screen vertices (1/2^subpixel_bits pixel, y down),
@@ -62,12 +64,6 @@ struct RefFrame {
   std::vector<std::uint8_t> covered;  // per pixel
   RefStats stats;
 };
-
-// Column-major 4x4 matrices (OpenGL layout: m[col * 4 + row]).
-using Mat4d = std::array<double, 16>;
-Mat4d look_at(const host::Camera& c);
-Mat4d perspective(const host::Camera& c, double aspect);
-Mat4d model_matrix(const host::Transform& t);
 
 // Renders the scene; meshes[i] belongs to scene.objects[i]. `subpixel_bits`
 // is the core's snapping grid. `geometry`: the triangles to rasterise (the

@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "fixel/color.hpp"
-#include "fixel/host_convert.hpp"
 #include "fixel/spec_table.hpp"
+#include "model/fixed_convert.hpp"
 
 namespace fixel::host {
 

@@ -1,6 +1,6 @@
 // The subcommands behind fixel-sim, one function each (cmd_*.cpp), taking
 // parsed options. They throw InputError for bad input; run_cli maps that to
-// exit code 2.
+// exit code 2. (panel, which needs the boards, is host_sim/show/cmd_panel.hpp.)
 #pragma once
 
 #include <optional>
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "model/scene.hpp"
 #include "src/renderers.hpp"
-#include "src/scene.hpp"
 
 namespace fixel::host {
 
@@ -40,14 +40,6 @@ struct BenchOptions : CommonOptions {
   std::string renderer = "both";  // fixed | float | both
 };
 int cmd_bench(const BenchOptions& o, std::ostream& out, std::ostream& err);
-
-struct PanelOptions {
-  std::string scene, board, out = "panel.png";
-  std::vector<std::string> limits;  // --limit NAME=VALUE
-  bool json = false;
-};
-int cmd_panel(const PanelOptions& o, std::ostream& out);
-std::string panel_board_list();
 
 int cmd_accuracy(bool json, std::ostream& out);
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "fixel/host_convert.hpp"
-#include "src/errors.hpp"
+#include "model/errors.hpp"
+#include "model/fixed_convert.hpp"
 
 namespace fixel::host {
 

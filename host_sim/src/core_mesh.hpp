@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fixel/mesh.hpp"
-#include "src/mesh.hpp"
+#include "model/mesh.hpp"
 
 namespace fixel::host {
 

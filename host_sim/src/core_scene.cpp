@@ -1,19 +1,19 @@
 #include "src/core_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
 #include "fixel/framebuffer.hpp"
-#include "fixel/host_convert.hpp"
-#include "reference/scene_ref.hpp"
-#include "src/errors.hpp"
+#include "model/errors.hpp"
+#include "model/eye_lights.hpp"
+#include "model/fixed_convert.hpp"
+#include "model/view.hpp"
 #include "src/limits_for.hpp"
 
 namespace fixel::host {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Shortest round-trip text of a number or vector, as the scene loader prints values.
 std::string text_of(double v) { return shortest(v); }
@@ -46,7 +46,7 @@ constexpr double kMinModelAxis = 1.0 / 256;
 constexpr double kMeshMax = 8;
 
 // The view matrix's translation is the eye in camera axes: it must fit Q16.16.
-void check_view(const ref::Mat4d& view, const Scene& sc) {
+void check_view(const Mat4d& view, const Scene& sc) {
   for (size_t i = 12; i < 15; ++i)
     if (!(std::fabs(view[i]) <= kEyeMax))
       throw InputError(located(
@@ -57,7 +57,7 @@ void check_view(const ref::Mat4d& view, const Scene& sc) {
 
 // An object's model axes (transform.scale times the mesh's power-of-two scale) must keep
 // their precision in Q16.16, and the whole object must lie within the core's eye space.
-void check_model(const ref::Mat4d& model, const ref::Mat4d& view, const Object& ob,
+void check_model(const Mat4d& model, const Mat4d& view, const Object& ob,
                  double mesh_scale, const std::string& file, size_t i) {
   const std::string field = "objects[" + std::to_string(i) + "].transform.";
   for (size_t c = 0; c < 3; ++c) {
@@ -70,10 +70,7 @@ void check_model(const ref::Mat4d& model, const ref::Mat4d& view, const Object& 
               "] for this mesh (its Q4.12 copy is scaled by " + text_of(mesh_scale) +
               "; a model axis shorter than 2^-8 loses precision in Q16.16)"));
   }
-  ref::Mat4d mv{};  // view * model, column-major (m[col * 4 + row])
-  for (size_t c = 0; c < 4; ++c)
-    for (size_t r = 0; r < 4; ++r)
-      for (size_t k = 0; k < 4; ++k) mv[c * 4 + r] += view[k * 4 + r] * model[c * 4 + k];
+  const Mat4d mv = mul(view, model);
   for (size_t r = 0; r < 3; ++r) {
     double reach = std::fabs(mv[12 + r]);
     for (size_t c = 0; c < 3; ++c) reach += kMeshMax * std::fabs(mv[c * 4 + r]);
@@ -87,7 +84,7 @@ void check_model(const ref::Mat4d& model, const ref::Mat4d& view, const Object& 
 }
 
 // Column-major double 4x4 -> the core's row-major Q16.16.
-fixel::Mat4<fixel::Q16_16> to_q16(const ref::Mat4d& d, const std::string& file,
+fixel::Mat4<fixel::Q16_16> to_q16(const Mat4d& d, const std::string& file,
                                   const std::string& field) {
   fixel::Mat4<fixel::Q16_16> m = fixel::Mat4<fixel::Q16_16>::identity();
   for (int r = 0; r < 3; ++r)
@@ -119,7 +116,7 @@ std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat fo
   const Scene& sc = ls.scene;
   const std::string& file = sc.path;
   auto cs = std::make_unique<CoreScene>();
-  const ref::Mat4d view = ref::look_at(sc.camera);
+  const Mat4d view = look_at(sc.camera);
 
   check_view(view, sc);
   fixel::Camera cam;
@@ -144,11 +141,10 @@ std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat fo
   env.viewer = sc.viewer == Viewer::local ? fixel::Viewer::local : fixel::Viewer::infinite;
   env.view_dir = {fixel::Q2_30::zero(), fixel::Q2_30::zero(), fixel::Q2_30::one()};
   env.light_count = static_cast<std::uint8_t>(sc.lights.size());
-  const ref::RefEnv eye =
-      ref::ref_environment(sc, view);  // the same eye-space lights the reference uses
+  const std::vector<EyeLight> eye = eye_lights(sc, view);  // the reference uses the same
   for (size_t i = 0; i < sc.lights.size(); ++i) {
     const Light& l = sc.lights[i];
-    const ref::RefLight& e = eye.lights[i];
+    const EyeLight& e = eye[i];
     const std::string field = "lights[" + std::to_string(i) + "]";
     fixel::Light& c = env.lights[i];
     c.type = l.type == LightType::directional ? fixel::LightType::directional
@@ -198,10 +194,10 @@ std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat fo
     Transform t = ob.transform;  // the mesh's power-of-two scale goes into the model matrix
     const double s = std::ldexp(1.0, cm.scale_log2);
     for (auto& v : t.scale) v *= s;
-    check_model(ref::model_matrix(t), view, ob, s, file, i);
+    check_model(model_matrix(t), view, ob, s, file, i);
     fixel::SceneObject so;
     so.mesh = &cs->meshes.back();
-    so.model = to_q16(ref::model_matrix(t), file, "objects[" + std::to_string(i) + "].transform");
+    so.model = to_q16(model_matrix(t), file, "objects[" + std::to_string(i) + "].transform");
     so.material = &cs->materials.back();
     so.shading = ob.shading == Shading::flat      ? fixel::Shading::flat
                  : ob.shading == Shading::gouraud ? fixel::Shading::gouraud

@@ -8,7 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "src/errors.hpp"
+#include "model/errors.hpp"
 
 namespace fixel::host {
 

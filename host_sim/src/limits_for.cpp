@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fixel/checksum_sink.hpp"
-#include "src/errors.hpp"
+#include "model/errors.hpp"
 
 namespace fixel::host {
 

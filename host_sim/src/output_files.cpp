@@ -11,7 +11,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "src/errors.hpp"
+#include "model/errors.hpp"
 #include "src/image.hpp"
 
 namespace fixel::host {

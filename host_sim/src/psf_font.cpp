@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "src/errors.hpp"
+#include "model/errors.hpp"
 
 #ifndef FIXEL_CONSOLEFONT_DIR
 #define FIXEL_CONSOLEFONT_DIR "/usr/share/consolefonts"

@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/errors.hpp"
 #include "reference/scene_ref.hpp"
 #include "src/core_scene.hpp"
-#include "src/errors.hpp"
 #include "src/renderers.hpp"
 
 namespace fixel::host {

@@ -11,11 +11,11 @@
 #include <utility>
 #include <vector>
 
+#include "model/mesh.hpp"
+#include "model/scene.hpp"
 #include "src/compare.hpp"
 #include "src/core_mesh.hpp"
 #include "src/image.hpp"
-#include "src/mesh.hpp"
-#include "src/scene.hpp"
 
 namespace fixel::host {
 

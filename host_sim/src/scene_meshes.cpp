@@ -2,7 +2,7 @@
 #include <map>
 #include <tuple>
 
-#include "src/errors.hpp"
+#include "model/errors.hpp"
 #include "src/renderers.hpp"
 
 namespace fixel::host {

@@ -8,11 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "common/board_desc.hpp"
+#include "cli/cli_app.hpp"
 #include "cli_support.hpp"
+#include "common/board_desc.hpp"
 #include "fixel_catch.hpp"
 #include "show/simulated_board.hpp"
-#include "src/cli_app.hpp"
 
 namespace fs = std::filesystem;
 

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/cli_app.hpp"
 #include "cli_support.hpp"
 #include "fixel_catch.hpp"
-#include "src/cli_app.hpp"
 
 using fixel::host::run_cli;
 namespace fs = std::filesystem;

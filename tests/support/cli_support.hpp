@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "src/cli_app.hpp"
+#include "cli/cli_app.hpp"
 
 namespace fixel::testing {
 

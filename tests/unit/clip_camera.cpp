@@ -1,8 +1,8 @@
 // Clipping: a camera inside a closed mesh, triangles behind the eye, a triangle with one
 // vertex behind the eye, and coordinates far outside the guard band.
 #include "fixel_catch.hpp"
+#include "model/mesh.hpp"
 #include "raster_support.hpp"
-#include "src/mesh.hpp"
 
 using namespace rtest;
 

@@ -183,9 +183,9 @@ TEST_CASE("constexpr evaluation works") {
   CHECK(a.to_int_round() == 5);
 }
 
-#include "fixel/host_convert.hpp"
+#include "model/fixed_convert.hpp"
 
-TEST_CASE("host_convert: range checks report failure, rounding to nearest") {
+TEST_CASE("fixed_convert: range checks report failure, rounding to nearest") {
   Q16_16 q{};
   CHECK(to_fixed(1.5, q));
   CHECK(q.raw == 98304);

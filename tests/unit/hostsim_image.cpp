@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "fixel_catch.hpp"
-#include "src/errors.hpp"
+#include "model/errors.hpp"
 #include "src/image.hpp"
 #include "src/output_files.hpp"
 #include "src/psf_font.hpp"

@@ -14,9 +14,9 @@
 
 #include "alloc_probe.hpp"
 #include "fixel_catch.hpp"
-#include "src/errors.hpp"
+#include "model/errors.hpp"
+#include "model/mesh.hpp"
 #include "src/image.hpp"
-#include "src/mesh.hpp"
 #include "src/renderers.hpp"
 
 using namespace fixel::host;

@@ -7,23 +7,14 @@
 #include <fstream>
 
 #include "fixel_catch.hpp"
+#include "model/errors.hpp"
+#include "model/mesh.hpp"
+#include "model/view.hpp"
 #include "src/core_mesh.hpp"
-#include "src/errors.hpp"
-#include "src/mesh.hpp"
 
 using namespace fixel::host;
 
 namespace {
-Vec3d sub(const Vec3d& a, const Vec3d& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-Vec3d cross(const Vec3d& a, const Vec3d& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec3d& a, const Vec3d& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 // Every non-degenerate face's geometric normal agrees with its vertex normals
 // (counter-clockwise seen from outside), and every vertex normal is unit length.
 void check_mesh(const Mesh& m) {
@@ -33,7 +24,7 @@ void check_mesh(const Mesh& m) {
   for (const auto& t : m.triangles) {
     for (auto i : t) REQUIRE(i < m.positions.size());
     const Vec3d fn =
-        cross(sub(m.positions[t[1]], m.positions[t[0]]), sub(m.positions[t[2]], m.positions[t[0]]));
+        cross(minus(m.positions[t[1]], m.positions[t[0]]), minus(m.positions[t[2]], m.positions[t[0]]));
     if (dot(fn, fn) < 1e-20) continue;
     const Vec3d avg{m.normals[t[0]][0] + m.normals[t[1]][0] + m.normals[t[2]][0],
                     m.normals[t[0]][1] + m.normals[t[1]][1] + m.normals[t[2]][1],

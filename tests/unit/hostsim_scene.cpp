@@ -8,8 +8,8 @@
 #include <string>
 
 #include "fixel_catch.hpp"
-#include "src/errors.hpp"
-#include "src/scene.hpp"
+#include "model/errors.hpp"
+#include "model/scene.hpp"
 
 using namespace fixel::host;
 

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "fixel/host_convert.hpp"
 #include "fixel/lighting_fast.hpp"
 #include "fixel_catch.hpp"
+#include "model/fixed_convert.hpp"
 
 using namespace fixel;
 

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "fixel/framebuffer.hpp"
-#include "fixel/host_convert.hpp"
 #include "fixel/lighting_fast.hpp"
 #include "fixel/renderer.hpp"
+#include "model/fixed_convert.hpp"
+#include "model/mesh.hpp"
 #include "src/core_mesh.hpp"
-#include "src/mesh.hpp"
 
 namespace rtest {
 

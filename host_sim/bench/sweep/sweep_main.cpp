@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "model/errors.hpp"
 #include "src/core_scene.hpp"
-#include "src/errors.hpp"
 #include "sweep/loglog_plot.hpp"
 #include "sweep/report.hpp"
 #include "sweep/sweep_scene.hpp"

@@ -44,10 +44,9 @@ target_include_directories(fuzz_core PUBLIC ${FIXEL_ROOT}/core/include)
 target_compile_options(fuzz_core PRIVATE -fno-exceptions -fno-rtti)
 
 # host_sim's libraries, one static archive (only the members a target needs are linked)
-fuzz_glob_library(fuzz_host ${FIXEL_ROOT}/host_sim/reference/*.cpp ${FIXEL_ROOT}/host_sim/src/*.cpp
-                  ${FIXEL_ROOT}/host_sim/devsim/*.cpp)
-# boards/: host_sim/src/cmd_panel.cpp includes the board table and simulated boards (not linked here).
-target_include_directories(fuzz_host PUBLIC ${FIXEL_ROOT}/host_sim PRIVATE ${FIXEL_ROOT}/boards)
+fuzz_glob_library(fuzz_host ${FIXEL_ROOT}/host_sim/model/*.cpp ${FIXEL_ROOT}/host_sim/reference/*.cpp
+                  ${FIXEL_ROOT}/host_sim/src/*.cpp ${FIXEL_ROOT}/host_sim/devsim/*.cpp)
+target_include_directories(fuzz_host PUBLIC ${FIXEL_ROOT}/host_sim)
 target_compile_definitions(fuzz_host PRIVATE FIXEL_CONSOLEFONT_DIR="/usr/share/consolefonts")
 target_link_libraries(fuzz_host PUBLIC fuzz_core PNG::PNG nlohmann_json::nlohmann_json
                       tinyobjloader::tinyobjloader CLI11::CLI11)

@@ -1,8 +1,8 @@
-// Fuzz target obj: the Wavefront OBJ loader (host_sim/src/mesh_obj.cpp: our validation pass,
+// Fuzz target obj: the Wavefront OBJ loader (host_sim/model/mesh_obj.cpp: our validation pass,
 // then tinyobjloader, then the (position, normal) remap and the normal generator).
 // The loader reads from a path, so each input goes through one temporary file per process.
 // Oracles on an accepted mesh: at least one triangle, every index in range, one finite unit
-// normal per position, finite positions, and the limits of src/mesh.hpp respected.
+// normal per position, finite positions, and the limits of model/mesh.hpp respected.
 #include <unistd.h>
 
 #include <cmath>
@@ -10,9 +10,9 @@
 #include <fstream>
 
 #include "fuzz_target.hpp"
+#include "model/errors.hpp"
+#include "model/mesh.hpp"
 #include "src/core_mesh.hpp"
-#include "src/errors.hpp"
-#include "src/mesh.hpp"
 
 namespace {
 
@@ -51,7 +51,7 @@ FIXEL_FUZZ_TARGET(obj) {
   for (const auto& n : m.normals) {
     for (double c : n) FUZZ_CHECK(std::isfinite(c), "non-finite normal");
     const double len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-    // src/mesh.hpp: unit normals (the generator gives +Z to a vertex on no proper face).
+    // model/mesh.hpp: unit normals (the generator gives +Z to a vertex on no proper face).
     FUZZ_CHECK(std::fabs(len2 - 1) < 1e-9, "normal is not unit length");
   }
 

@@ -1,6 +1,6 @@
 // Fuzz target raster: the fixed-point renderer (fixel/renderer.hpp) fed arbitrary meshes,
 // transforms, cameras, lights, materials and targets. Every number enters through the float
-// API boundary (fixel/host_convert.hpp, saturating), so NaN, infinities and huge or tiny
+// API boundary (model/fixed_convert.hpp, saturating), so NaN, infinities and huge or tiny
 // values arrive as the extreme fixed-point values a host program would produce; indices are
 // raw (out of range included), and counts go past the documented capacities.
 // Each input is rendered twice, over a black and over a white background; oracles:
@@ -20,11 +20,11 @@
 #include <memory>
 #include <vector>
 
-#include "fixel/host_convert.hpp"
 #include "fixel/raster_triangle.hpp"
 #include "fixel/renderer.hpp"
 #include "fuzz_input.hpp"
 #include "fuzz_target.hpp"
+#include "model/fixed_convert.hpp"
 
 namespace {
 

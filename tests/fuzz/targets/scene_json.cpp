@@ -1,4 +1,4 @@
-// Fuzz target scene_json: the scene file parser (host_sim/src/scene_load.cpp, nlohmann-json),
+// Fuzz target scene_json: the scene file parser (host_sim/model/scene_load.cpp, nlohmann-json),
 // then what `fixel-sim render` does next with an accepted scene: build its procedural meshes
 // (mesh_procedural.cpp, whose limits are checked before allocating) and render it with both
 // renderers at a reduced size. OBJ meshes are not loaded here (the obj target covers the
@@ -12,11 +12,11 @@
 #include <tuple>
 
 #include "fuzz_target.hpp"
+#include "model/errors.hpp"
+#include "model/mesh.hpp"
+#include "model/scene.hpp"
 #include "src/core_mesh.hpp"
-#include "src/errors.hpp"
-#include "src/mesh.hpp"
 #include "src/renderers.hpp"
-#include "src/scene.hpp"
 
 namespace {
 

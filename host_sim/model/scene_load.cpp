@@ -13,9 +13,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "src/errors.hpp"
-#include "src/json_check.hpp"
-#include "src/scene.hpp"
+#include "model/errors.hpp"
+#include "model/json_check.hpp"
+#include "model/scene.hpp"
 
 namespace fixel::host {
 namespace {

@@ -1,7 +1,7 @@
 #include <cmath>
 
-#include "src/errors.hpp"
-#include "src/mesh.hpp"
+#include "model/errors.hpp"
+#include "model/mesh.hpp"
 
 namespace fixel::host {
 namespace {

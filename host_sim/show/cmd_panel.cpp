@@ -3,7 +3,7 @@
 // device simulators, and what the viewer sees written as PNG, turned back into
 // the render's orientation. Every board of boards/boards.json (or
 // $FIXEL_BOARDS) that has a simulated path is available: the boards loader
-// (boards/common/board_desc) reads the table and boards/show/simulated_board
+// (boards/common/board_desc) reads the table and show/simulated_board
 // builds the driver on its link (spidev boards on a perfect wire, FT232H boards
 // through the MPSSE simulator, GUD boards on the GUD device simulator, fbdev on
 // an 800x600x16 memory frame buffer, lm3s6965evb's SSD0323). The scene is
@@ -14,10 +14,11 @@
 #include <stdexcept>
 
 #include "common/board_desc.hpp"
+#include "model/errors.hpp"
+#include "show/cmd_panel.hpp"
 #include "show/simulated_board.hpp"
 #include "src/commands.hpp"
 #include "src/core_scene.hpp"
-#include "src/errors.hpp"
 #include "src/output_files.hpp"
 
 namespace fixel::host {

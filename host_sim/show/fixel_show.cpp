@@ -15,12 +15,12 @@
 #include <iostream>
 
 #include "common/board_desc.hpp"
-#include "fixel/host_convert.hpp"
 #include "fixel/renderer.hpp"
+#include "model/errors.hpp"
+#include "model/fixed_convert.hpp"
 #include "show/real_board.hpp"
 #include "show/simulated_board.hpp"
 #include "src/core_scene.hpp"
-#include "src/errors.hpp"
 #include "src/renderers.hpp"
 
 using namespace fixel;

@@ -1,4 +1,4 @@
-// boards/show/real_board.hpp - a board of boards.json on its real host transport.
+// host_sim/show/real_board.hpp - a board of boards.json on its real host transport.
 //
 // Owns: opening the transport a board names (spidev + libgpiod lines, FT232H
 // over libusb, GUD over libusb, /dev/fbN) with a clear error when it is

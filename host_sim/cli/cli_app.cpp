@@ -1,12 +1,13 @@
-#include "src/cli_app.hpp"
+#include "cli/cli_app.hpp"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <exception>
 
+#include "model/errors.hpp"
+#include "show/cmd_panel.hpp"
 #include "src/commands.hpp"
 #include "src/core_scene.hpp"
-#include "src/errors.hpp"
 
 namespace fixel::host {
 namespace {

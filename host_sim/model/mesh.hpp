@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "src/scene.hpp"
+#include "model/scene.hpp"
 
 namespace fixel::host {
 

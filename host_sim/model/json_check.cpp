@@ -1,10 +1,10 @@
-#include "src/json_check.hpp"
+#include "model/json_check.hpp"
 
 #include <map>
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "src/errors.hpp"
+#include "model/errors.hpp"
 
 namespace fixel::host {
 namespace {

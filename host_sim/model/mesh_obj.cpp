@@ -11,8 +11,8 @@
 #include <map>
 #include <sstream>
 
-#include "src/errors.hpp"
-#include "src/mesh.hpp"
+#include "model/errors.hpp"
+#include "model/mesh.hpp"
 
 namespace fixel::host {
 namespace {

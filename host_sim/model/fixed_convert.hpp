@@ -1,9 +1,8 @@
-// fixel/host_convert.hpp: HOST-ONLY conversions between double and the Fixed formats.
+// model/fixed_convert.hpp: conversions between double and the core's Fixed formats (host only).
 //
 // Owns: to_fixed (range-checked, round to nearest, reports failure by return value, never
-// throws), to_double, and the vector forms. Float exists only at the host API boundary: no
-// core/src file includes this header, so the Cortex-M archives stay free of soft-float calls
-// (cmake/check-no-float.cmake would catch it).
+// throws), to_double, and the vector forms. Float exists only at the host API boundary, so the
+// header lives in host_sim's scene model, not in the freestanding core.
 #pragma once
 
 #include "fixel/fixed.hpp"

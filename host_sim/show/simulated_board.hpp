@@ -1,4 +1,4 @@
-// boards/show/simulated_board.hpp - a board of boards.json on device simulators.
+// host_sim/show/simulated_board.hpp - a board of boards.json on device simulators.
 //
 // Owns: building, for a board description, its real panel driver on the
 // simulated link of its transport: spidev-like boards on SimBus into the

@@ -1,4 +1,4 @@
-#include "src/errors.hpp"
+#include "model/errors.hpp"
 
 #include <sys/stat.h>
 
