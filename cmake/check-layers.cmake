@@ -23,10 +23,6 @@ set(_layers
   "host_sim/reference|fixel,model,reference"
   "host_sim/src|fixel,model,reference,src")
 
-# The one include allowed against the layers: the gadget side of the real-USB-stack test
-# (driver.gud_dummy_hcd) plays the GUD device with the simulator in the test VM.
-set(_exceptions "boards/usb/vm/ffs_gud_device.cpp: devsim/gud_sim.hpp")
-
 set(_bad "")
 set(_files 0)
 foreach(layer IN LISTS _layers)
@@ -50,8 +46,7 @@ foreach(layer IN LISTS _layers)
       endif()
       string(REGEX REPLACE "/.*" "" _root "${_path}")
       list(FIND _allowed ${_root} _at)
-      list(FIND _exceptions "${_rel}: ${_path}" _excepted)
-      if(_at LESS 0 AND _excepted LESS 0)
+      if(_at LESS 0)
         list(APPEND _bad "${_rel}: #include \"${_path}\" (${_dir}/ may include only: ${_allowed_text})")
       endif()
     endforeach()

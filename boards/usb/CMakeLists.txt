@@ -20,16 +20,13 @@ fixel_register_board_lib(fixel_board_usb)
 # and fixel's GUD host side on libusb in the same VM. Both guest programs are
 # built from sources without sanitizers (they run in the VM's initramfs): the
 # device statically, the host dynamically (Debian has no static libudev, which
-# libusb-1.0.a needs), taking its shared libraries along.
+# libusb-1.0.a needs), taking its shared libraries along. The device plays the
+# device simulator, so it and the test that puts the two together are in
+# host_sim/show/ (above the device simulators); here are the host side and the
+# VM runner.
 if(FIXEL_WITH_LIBUSB AND TARGET fixel_board_fbdev_scene)
   set(_vm_gen ${CMAKE_BINARY_DIR}/generated/fbdev)
   set(_vm_flags ${FIXEL_HOST_FLAGS} -O2 -fno-sanitize=all)
-  add_executable(fixel-ffs-gud-device vm/ffs_gud_device.cpp ${PROJECT_SOURCE_DIR}/host_sim/devsim/gud_sim.cpp
-                 ${PROJECT_SOURCE_DIR}/boards/gud/gud_protocol.cpp)
-  target_include_directories(fixel-ffs-gud-device PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${PROJECT_SOURCE_DIR}/host_sim)
-  target_compile_options(fixel-ffs-gud-device PRIVATE ${_vm_flags})
-  target_link_options(fixel-ffs-gud-device PRIVATE -fno-sanitize=all -static -pthread)
-
   file(GLOB_RECURSE _vm_core_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/src/*.cpp)
   add_executable(fixel-gud-vm-host vm/gud_vm_host.cpp usb_port.cpp libusb_port.cpp
                  ${PROJECT_SOURCE_DIR}/boards/gud/gud_display.cpp ${PROJECT_SOURCE_DIR}/boards/gud/gud_protocol.cpp
@@ -45,10 +42,4 @@ if(FIXEL_WITH_LIBUSB AND TARGET fixel_board_fbdev_scene)
   add_executable(fixel-gud-qemu-test vm/qemu_gud_test.cpp)
   target_compile_options(fixel-gud-qemu-test PRIVATE ${FIXEL_HOST_FLAGS})
   target_link_libraries(fixel-gud-qemu-test PRIVATE fixel_board_fbdev_scene fixel_board_common fixel::core)
-  if(FIXEL_TESTS)
-    add_test(NAME driver.gud_dummy_hcd
-             COMMAND fixel-gud-qemu-test $<TARGET_FILE:fixel-ffs-gud-device> $<TARGET_FILE:fixel-gud-vm-host>
-                     ${CMAKE_BINARY_DIR}/gud-qemu)
-    set_tests_properties(driver.gud_dummy_hcd PROPERTIES LABELS driver SKIP_RETURN_CODE 77 TIMEOUT 240)
-  endif()
 endif()

@@ -21,3 +21,21 @@ add_library(fixel::fixel_sim_panel ALIAS fixel_sim_panel)
 add_executable(fixel-show fixel_show.cpp)
 target_compile_options(fixel-show PRIVATE ${FIXEL_HOST_FLAGS})
 target_link_libraries(fixel-show PRIVATE fixel_board_show fixel::fixel_host CLI11::CLI11)
+
+# driver.gud_dummy_hcd (the libusb transport against a real USB stack, boards/usb/vm/): its
+# device side, fixel-ffs-gud-device, is devsim's GUD simulator behind Linux's FunctionFS, a
+# static guest program of the test VM (from sources, without sanitizers).
+if(FIXEL_WITH_LIBUSB AND TARGET fixel-gud-vm-host)
+  add_executable(fixel-ffs-gud-device ffs_gud_device.cpp ${PROJECT_SOURCE_DIR}/host_sim/devsim/gud_sim.cpp
+                 ${PROJECT_SOURCE_DIR}/boards/gud/gud_protocol.cpp)
+  target_include_directories(fixel-ffs-gud-device PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
+                             ${PROJECT_SOURCE_DIR}/boards)
+  target_compile_options(fixel-ffs-gud-device PRIVATE ${FIXEL_HOST_FLAGS} -O2 -fno-sanitize=all)
+  target_link_options(fixel-ffs-gud-device PRIVATE -fno-sanitize=all -static -pthread)
+  if(FIXEL_TESTS)
+    add_test(NAME driver.gud_dummy_hcd
+             COMMAND fixel-gud-qemu-test $<TARGET_FILE:fixel-ffs-gud-device> $<TARGET_FILE:fixel-gud-vm-host>
+                     ${CMAKE_BINARY_DIR}/gud-qemu)
+    set_tests_properties(driver.gud_dummy_hcd PROPERTIES LABELS driver SKIP_RETURN_CODE 77 TIMEOUT 240)
+  endif()
+endif()
