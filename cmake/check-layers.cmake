@@ -13,6 +13,8 @@ if(NOT SRC)
   message(FATAL_ERROR "check-layers: -DSRC=<source dir> is required")
 endif()
 
+# The transports and board descriptions under boards/ (a new one is added here; a program that
+# puts boards together with host_sim goes to host_sim/show/ instead).
 set(_boards "common,usb,ft232h,gud,spidev-gpiod,fbdev,lm3s6965evb,mps2,versatilepb")
 # <folder under SRC>|<allowed include roots, comma-separated>
 set(_layers

@@ -40,7 +40,8 @@ foreach(label unit accuracy image driver qemu fuzz packaging rp2040)
     target_compile_options(${exe} PRIVATE ${FIXEL_HOST_FLAGS})
     target_precompile_headers(${exe} REUSE_FROM fixel_test_main)
     target_link_libraries(${exe} PRIVATE fixel_test_main fixel::core fixel::fixel_reference
-                          fixel::fixel_host fixel::fixel_devsim fixel::fixel_sim_cli ${FIXEL_BOARD_LIBS})
+                          fixel::fixel_host fixel::fixel_devsim fixel::fixel_sim_cli
+                          ${FIXEL_BOARD_LIBS})
     catch_discover_tests(${exe}
       TEST_PREFIX "${label}.${stem}: "
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
