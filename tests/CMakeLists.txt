@@ -40,7 +40,8 @@ foreach(label unit accuracy image driver qemu fuzz packaging rp2040)
     target_compile_options(${exe} PRIVATE ${FIXEL_HOST_FLAGS})
     target_precompile_headers(${exe} REUSE_FROM fixel_test_main)
     target_link_libraries(${exe} PRIVATE fixel_test_main fixel::core fixel::fixel_reference
-                          fixel::fixel_host fixel::fixel_devsim ${FIXEL_BOARD_LIBS})
+                          fixel::fixel_host fixel::fixel_devsim fixel::fixel_sim_cli
+                          ${FIXEL_BOARD_LIBS})
     catch_discover_tests(${exe}
       TEST_PREFIX "${label}.${stem}: "
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -53,3 +54,42 @@ if(TARGET test_driver_show_cli AND TARGET fixel-show)
   add_dependencies(test_driver_show_cli fixel-show)
   target_compile_definitions(test_driver_show_cli PRIVATE FIXEL_SHOW_EXE="$<TARGET_FILE:fixel-show>")
 endif()
+
+# unit.layers: every #include of core/, boards/ and host_sim's lower layers points down
+# (cmake/check-layers.cmake), and fixel_host's link closure holds no transport.
+function(fixel_link_closure target out)
+  set(seen "")
+  set(todo ${target})
+  while(todo)
+    list(POP_FRONT todo t)
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" t "${t}")
+    if(t IN_LIST seen)
+      continue()
+    endif()
+    list(APPEND seen ${t})
+    if(TARGET ${t})
+      get_target_property(_aliased ${t} ALIASED_TARGET)
+      if(_aliased)
+        list(APPEND todo ${_aliased})
+        continue()
+      endif()
+      get_target_property(_type ${t} TYPE)
+      set(_props INTERFACE_LINK_LIBRARIES)
+      if(NOT _type STREQUAL "INTERFACE_LIBRARY")
+        list(APPEND _props LINK_LIBRARIES)
+      endif()
+      foreach(p IN LISTS _props)
+        get_target_property(_libs ${t} ${p})
+        if(_libs)
+          list(APPEND todo ${_libs})
+        endif()
+      endforeach()
+    endif()
+  endwhile()
+  set(${out} "${seen}" PARENT_SCOPE)
+endfunction()
+fixel_link_closure(fixel_host _fixel_host_links)
+add_test(NAME unit.layers
+         COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} "-DHOST_LINKS=${_fixel_host_links}"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check-layers.cmake)
+set_tests_properties(unit.layers PROPERTIES LABELS unit)
