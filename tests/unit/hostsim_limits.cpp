@@ -1,4 +1,4 @@
-// Resource limits of the host tools' loaders (issue 8): a PNG, an OBJ mesh or a scene
+// Resource limits of the host tools' loaders: a PNG, an OBJ mesh or a scene
 // beyond the configured limits (image.hpp, mesh.hpp, scene.hpp) is refused with an error
 // that names the file and the limit, before anything large is allocated. Tiny files claim
 // huge sizes; the allocation probe (alloc_probe.hpp, this executable's operator new) shows
