@@ -24,8 +24,8 @@ PixelFormat format_from(const std::string& s) {
   return f;
 }
 
-Shading shading_from(const std::string& s) {
-  Shading m;
+ShadingSpec shading_from(const std::string& s) {
+  ShadingSpec m;
   if (!parse_shading(s, m))
     throw InputError("--shading: unknown shading \"" + s + "\" (expected flat, gouraud or phong)");
   return m;

@@ -4,7 +4,7 @@
 
 namespace fixel::host {
 
-std::vector<EyeLight> eye_lights(const Scene& sc, const Mat4d& view) {
+std::vector<EyeLight> eye_lights(const SceneSpec& sc, const Mat4d& view) {
   std::vector<EyeLight> out;
   for (const auto& l : sc.lights) {
     EyeLight e;

@@ -20,6 +20,6 @@ struct EyeLight {
   double spot_exponent = 0;
 };
 
-std::vector<EyeLight> eye_lights(const Scene& sc, const Mat4d& view);
+std::vector<EyeLight> eye_lights(const SceneSpec& sc, const Mat4d& view);
 
 }  // namespace fixel::host

@@ -17,24 +17,24 @@ namespace fixel::host {
 using Vec3d = std::array<double, 3>;
 using Rgbd = std::array<double, 3>;  // linear intensity per channel
 
-enum class Shading { flat, gouraud, phong };
+enum class ShadingSpec { flat, gouraud, phong };
 enum class SpecularModel { phong, blinn };
 enum class LightType { directional, point, spot };
 enum class Viewer { infinite, local };
 
-const char* to_string(Shading s);
-bool parse_shading(const std::string& s, Shading& out);
+const char* to_string(ShadingSpec s);
+bool parse_shading(const std::string& s, ShadingSpec& out);
 // Pixel formats are the core's (fixel/pixel_format.hpp): names as pixel_format_name
 // prints them, plus the aliases "rgb565" and "bgr565" (big-endian).
 using fixel::PixelFormat;
 
-struct Camera {
+struct CameraSpec {
   Vec3d eye{0, 0, 3}, target{0, 0, 0}, up{0, 1, 0};
   double fov_y_deg = 45;  // vertical field of view
   double near_plane = 0.1, far_plane = 100;
 };
 
-struct Light {
+struct LightSpec {
   LightType type = LightType::directional;
   Rgbd intensity{1, 1, 1};   // Ip per channel
   Vec3d direction{0, 0, 1};  // directional: towards the light; spot: the axis the spot points along
@@ -44,7 +44,7 @@ struct Light {
   int spot_exponent = 0;  // integer, 0..128
 };
 
-struct Material {
+struct MaterialSpec {
   Rgbd ka{0.1, 0.1, 0.1}, kd{0.7, 0.7, 0.7}, ks{0, 0, 0}, ie{0, 0, 0};
   double n = 1;  // specular exponent, [1, 2000]
   SpecularModel model = SpecularModel::phong;
@@ -68,22 +68,22 @@ struct Transform {
 struct Object {
   MeshSpec mesh;
   Transform transform;
-  std::string material;  // key into Scene::materials
-  Shading shading = Shading::phong;
+  std::string material;  // key into SceneSpec::materials
+  ShadingSpec shading = ShadingSpec::phong;
   bool cull = true;  // back faces culled
 };
 
-struct Scene {
+struct SceneSpec {
   std::string path;  // the file it came from
   int width = 240, height = 240;
   PixelFormat format = PixelFormat::rgb888;
   bool dither = false;
   Rgbd background{0, 0, 0};
-  Camera camera;
+  CameraSpec camera;
   Rgbd ambient{0.1, 0.1, 0.1};  // Ia
   Viewer viewer = Viewer::infinite;
-  std::vector<Light> lights;
-  std::map<std::string, Material> materials;
+  std::vector<LightSpec> lights;
+  std::map<std::string, MaterialSpec> materials;
   std::vector<Object> objects;
 };
 
@@ -95,11 +95,11 @@ inline constexpr int kMaxProceduralDivisions = 1024;
 
 // Loads and validates a scene file. Throws InputError with one line that names
 // the file and the JSON field (or the line and column of a syntax error).
-Scene load_scene(const std::string& path);
+SceneSpec load_scene(const std::string& path);
 // Same, from text; `path` names it in errors and anchors relative mesh paths.
-Scene parse_scene(const std::string& text, const std::string& path);
+SceneSpec parse_scene(const std::string& text, const std::string& path);
 
 // Applies a shading override to every object.
-void override_shading(Scene& s, Shading mode);
+void override_shading(SceneSpec& s, ShadingSpec mode);
 
 }  // namespace fixel::host

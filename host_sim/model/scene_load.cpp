@@ -159,9 +159,9 @@ class Node {
 };
 
 
-Camera parse_camera(const Node& n) {
+CameraSpec parse_camera(const Node& n) {
   n.require_object({"eye", "target", "up", "fov_deg", "near", "far"});
-  Camera c;
+  CameraSpec c;
   if (n.has("eye")) c.eye = n["eye"].vec3(-kBig, kBig);
   if (n.has("target")) c.target = n["target"].vec3(-kBig, kBig);
   if (n.has("up")) c.up = n["up"].direction();
@@ -195,10 +195,10 @@ Camera parse_camera(const Node& n) {
   return c;
 }
 
-Light parse_light(const Node& n) {
+LightSpec parse_light(const Node& n) {
   if (!n.raw().is_object() || !n.has("type"))
     n.fail("a light needs a \"type\" (directional, point, spot)");
-  Light l;
+  LightSpec l;
   l.type = n["type"].choice<LightType>({{"directional", LightType::directional},
                                         {"point", LightType::point},
                                         {"spot", LightType::spot}});
@@ -246,9 +246,9 @@ Light parse_light(const Node& n) {
   return l;
 }
 
-Material parse_material(const Node& n) {
+MaterialSpec parse_material(const Node& n) {
   n.require_object({"ka", "kd", "ks", "ie", "n", "model"});
-  Material m;
+  MaterialSpec m;
   if (n.has("ka")) m.ka = n["ka"].colour(0, 1);
   if (n.has("kd")) m.kd = n["kd"].colour(0, 1);
   if (n.has("ks")) m.ks = n["ks"].colour(0, 1);
@@ -339,7 +339,7 @@ Transform parse_transform(const Node& n) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& path) {
+SceneSpec parse_scene(const std::string& text, const std::string& path) {
   // The depth limit before the parser allocates anything; duplicates once the text parses.
   const std::string duplicate = check_json_structure(text, path);
   json doc;
@@ -369,7 +369,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   root.require_object(
       {"output", "background", "camera", "ambient", "viewer", "lights", "materials", "objects"});
 
-  Scene s;
+  SceneSpec s;
   s.path = path;
   if (root.has("output")) {
     const Node o = root["output"];
@@ -439,7 +439,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   return s;
 }
 
-Scene load_scene(const std::string& path) {
+SceneSpec load_scene(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": scene file not found");
   if (!S_ISREG(st.st_mode))
@@ -455,24 +455,24 @@ Scene load_scene(const std::string& path) {
   return parse_scene(os.str(), path);
 }
 
-void override_shading(Scene& s, Shading mode) {
+void override_shading(SceneSpec& s, ShadingSpec mode) {
   for (auto& o : s.objects) o.shading = mode;
 }
 
-const char* to_string(Shading s) {
+const char* to_string(ShadingSpec s) {
   switch (s) {
-    case Shading::flat:
+    case ShadingSpec::flat:
       return "flat";
-    case Shading::gouraud:
+    case ShadingSpec::gouraud:
       return "gouraud";
-    case Shading::phong:
+    case ShadingSpec::phong:
       return "phong";
   }
   return "?";
 }
 
-bool parse_shading(const std::string& s, Shading& out) {
-  for (Shading m : {Shading::flat, Shading::gouraud, Shading::phong}) {
+bool parse_shading(const std::string& s, ShadingSpec& out) {
+  for (ShadingSpec m : {ShadingSpec::flat, ShadingSpec::gouraud, ShadingSpec::phong}) {
     if (s == to_string(m)) {
       out = m;
       return true;

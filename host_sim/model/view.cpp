@@ -39,7 +39,7 @@ Mat4d identity() {
   return m;
 }
 
-Mat4d look_at(const Camera& c) {
+Mat4d look_at(const CameraSpec& c) {
   const Vec3d f = normalize(minus(c.target, c.eye));
   const Vec3d s = normalize(cross(f, c.up));
   const Vec3d u = cross(s, f);
@@ -55,7 +55,7 @@ Mat4d look_at(const Camera& c) {
   return m;
 }
 
-Mat4d perspective(const Camera& c, double aspect) {
+Mat4d perspective(const CameraSpec& c, double aspect) {
   const double t = 1.0 / std::tan(c.fov_y_deg * kPi / 360.0);
   const double n = c.near_plane, f = c.far_plane;
   Mat4d m{};

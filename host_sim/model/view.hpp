@@ -26,8 +26,8 @@ Vec3d rotate(const Mat4d& m, const Vec3d& v);
 Mat4d mul(const Mat4d& a, const Mat4d& b);
 Mat4d identity();
 
-Mat4d look_at(const Camera& c);
-Mat4d perspective(const Camera& c, double aspect);
+Mat4d look_at(const CameraSpec& c);
+Mat4d perspective(const CameraSpec& c, double aspect);
 // T * Rz * Ry * Rx * S: scale, then rotate about X, Y, Z, then translate.
 Mat4d model_matrix(const Transform& t);
 

@@ -8,7 +8,7 @@
 
 namespace fixel::ref {
 
-RefMaterial ref_material(const host::Material& m) {
+RefMaterial ref_material(const host::MaterialSpec& m) {
   RefMaterial r;
   r.ka = m.ka, r.kd = m.kd, r.ks = m.ks, r.ie = m.ie;
   r.n = m.n;
@@ -16,7 +16,7 @@ RefMaterial ref_material(const host::Material& m) {
   return r;
 }
 
-RefEnv ref_environment(const host::Scene& sc, const Mat4d& view) {
+RefEnv ref_environment(const host::SceneSpec& sc, const Mat4d& view) {
   RefEnv env;
   env.ambient = sc.ambient;
   env.local_viewer = sc.viewer == host::Viewer::local;
@@ -37,9 +37,9 @@ RefEnv ref_environment(const host::Scene& sc, const Mat4d& view) {
   return env;
 }
 
-LightingFn scene_lighting(const host::Scene& sc, const Mat4d& view) {
+LightingFn scene_lighting(const host::SceneSpec& sc, const Mat4d& view) {
   const RefEnv env = ref_environment(sc, view);
-  return [env](const host::Material& m, const Vec3d& n, const Vec3d& p) {
+  return [env](const host::MaterialSpec& m, const Vec3d& n, const Vec3d& p) {
     return shade_ref(ref_material(m), env, n, p);
   };
 }

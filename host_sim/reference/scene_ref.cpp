@@ -104,12 +104,12 @@ struct TriAttr {
   std::array<Rgbd, 3> colour;
   Rgbd flat;
   int object;
-  host::Shading shading;
+  host::ShadingSpec shading;
 };
 
 }  // namespace
 
-GeometryPass geometry_pass(const host::Scene& sc, const std::vector<const host::Mesh*>& meshes,
+GeometryPass geometry_pass(const host::SceneSpec& sc, const std::vector<const host::Mesh*>& meshes,
                            int sub) {
   const Mat4d view = look_at(sc.camera);
   const Mat4d proj = perspective(sc.camera, static_cast<double>(sc.width) / sc.height);
@@ -176,7 +176,7 @@ GeometryPass geometry_pass(const host::Scene& sc, const std::vector<const host::
   return g;
 }
 
-RefFrame render_scene(const host::Scene& sc, const std::vector<const host::Mesh*>& meshes, int sub,
+RefFrame render_scene(const host::SceneSpec& sc, const std::vector<const host::Mesh*>& meshes, int sub,
                       const GeometryPass* geometry, LightingFn lighting) {
   const Mat4d view = look_at(sc.camera);
   if (!lighting) lighting = scene_lighting(sc, view);
@@ -201,8 +201,8 @@ RefFrame render_scene(const host::Scene& sc, const std::vector<const host::Mesh*
       const host::Object& ob = sc.objects[o];
       verts[o] = eye_vertices(mul(view, model_matrix(ob.transform)), *meshes[o]);
       verts[o].colour.assign(verts[o].pos.size(), Rgbd{0, 0, 0});
-      if (ob.shading == host::Shading::gouraud) {
-        const host::Material& mat = sc.materials.at(ob.material);
+      if (ob.shading == host::ShadingSpec::gouraud) {
+        const host::MaterialSpec& mat = sc.materials.at(ob.material);
         for (size_t i = 0; i < verts[o].pos.size(); ++i)
           verts[o].colour[i] = lighting(mat, verts[o].normal[i], verts[o].pos[i]);
       }
@@ -224,7 +224,7 @@ RefFrame render_scene(const host::Scene& sc, const std::vector<const host::Mesh*
     at.shading = ob.shading;
     at.flat = {0, 0, 0};
     const Vec3d &pa = ov.pos[src[0]], &pb = ov.pos[src[1]], &pc = ov.pos[src[2]];
-    if (ob.shading == host::Shading::flat) {
+    if (ob.shading == host::ShadingSpec::flat) {
       // Flat: the face's geometric normal, lit at the centroid.
       const Vec3d fn = normalize(cross(minus(pb, pa), minus(pc, pa)));
       at.flat =
@@ -258,13 +258,13 @@ RefFrame render_scene(const host::Scene& sc, const std::vector<const host::Mesh*
     const TriAttr& at = attrs[static_cast<size_t>(tris[static_cast<size_t>(f.tri)].source)];
     const auto& w = f.weight;
     switch (at.shading) {
-      case host::Shading::flat:
+      case host::ShadingSpec::flat:
         fr.colour[i] = at.flat;
         break;
-      case host::Shading::gouraud:
+      case host::ShadingSpec::gouraud:
         fr.colour[i] = mix(w, at.colour[0], at.colour[1], at.colour[2]);
         break;
-      case host::Shading::phong:
+      case host::ShadingSpec::phong:
         fr.colour[i] =
             lighting(sc.materials.at(sc.objects[static_cast<size_t>(at.object)].material),
                      normalize(mix(w, at.normal[0], at.normal[1], at.normal[2])),

@@ -24,14 +24,14 @@ using host::Vec3d;
 
 // Lighting in eye space: material, unit normal N, eye-space position P.
 // Returns linear RGB, clamped to [0, 1] per channel.
-using LightingFn = std::function<Rgbd(const host::Material&, const Vec3d& n, const Vec3d& p)>;
+using LightingFn = std::function<Rgbd(const host::MaterialSpec&, const Vec3d& n, const Vec3d& p)>;
 
 // Builds the scene's lighting function (lights moved into eye space, viewer
 // infinite or local as the scene says) on top of h1's lighting_ref.
-LightingFn scene_lighting(const host::Scene& scene, const Mat4d& view);
+LightingFn scene_lighting(const host::SceneSpec& scene, const Mat4d& view);
 // The conversions scene_lighting uses (lights into eye space by `view`).
-RefMaterial ref_material(const host::Material& m);
-RefEnv ref_environment(const host::Scene& scene, const Mat4d& view);
+RefMaterial ref_material(const host::MaterialSpec& m);
+RefEnv ref_environment(const host::SceneSpec& scene, const Mat4d& view);
 
 // One rasterised triangle as a geometry pass reports it: the source triangle
 // (object, face), its snapped screen vertices (1/2^subpixel_bits pixel, y down),
@@ -50,7 +50,7 @@ struct GeometryPass {
   std::vector<GeometryTri> tris;
   long triangles_in = 0, triangles_culled = 0, triangles_clipped = 0, triangles_drawn = 0;
 };
-GeometryPass geometry_pass(const host::Scene& scene, const std::vector<const host::Mesh*>& meshes,
+GeometryPass geometry_pass(const host::SceneSpec& scene, const std::vector<const host::Mesh*>& meshes,
                            int subpixel_bits);
 
 struct RefStats {
@@ -71,7 +71,7 @@ struct RefFrame {
 // nullptr runs the reference's own geometry_pass. Everything after coverage
 // (depth, interpolation, lighting) is double. `lighting` defaults to
 // scene_lighting().
-RefFrame render_scene(const host::Scene& scene, const std::vector<const host::Mesh*>& meshes,
+RefFrame render_scene(const host::SceneSpec& scene, const std::vector<const host::Mesh*>& meshes,
                       int subpixel_bits, const GeometryPass* geometry = nullptr,
                       LightingFn lighting = nullptr);
 

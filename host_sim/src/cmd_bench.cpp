@@ -37,7 +37,7 @@ int cmd_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     scenes.push_back(load_scene_and_meshes(p));
     if (o.format) scenes.back().scene.format = *o.format;
   }
-  std::vector<Shading> modes = {Shading::flat, Shading::gouraud, Shading::phong};
+  std::vector<ShadingSpec> modes = {ShadingSpec::flat, ShadingSpec::gouraud, ShadingSpec::phong};
   if (o.shading) modes = {*o.shading};
   const bool do_fixed = o.renderer != "float", do_float = o.renderer != "fixed";
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
@@ -57,7 +57,7 @@ int cmd_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
       out << "  shading   covered px   fixed ns/frame  ns/px    float ns/frame  ns/px    "
              "float/fixed\n";
     }
-    for (Shading m : modes) {
+    for (ShadingSpec m : modes) {
       progress.step(step++, o.scenes[si] + " " + to_string(m));
       LoadedScene ls = scenes[si];
       override_shading(ls.scene, m);

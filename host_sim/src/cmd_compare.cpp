@@ -33,7 +33,7 @@ std::string db(double v) {
   return os.str();
 }
 
-SceneReport report(const std::string& path, const Scene& sc, const CompareStats& s,
+SceneReport report(const std::string& path, const SceneSpec& sc, const CompareStats& s,
                    const RenderOutput& fq, const RenderOutput* qfix, const RenderOutput* qref,
                    long own_geometry_diff) {
   SceneReport r;

@@ -15,7 +15,7 @@ namespace fixel::host {
 
 struct CommonOptions {
   std::optional<PixelFormat> format;  // --format
-  std::optional<Shading> shading;     // --shading
+  std::optional<ShadingSpec> shading;     // --shading
   std::vector<std::string> limits;    // --limit NAME=VALUE (the core's RendererLimits)
   bool json = false;
 };

@@ -46,7 +46,7 @@ constexpr double kMinModelAxis = 1.0 / 256;
 constexpr double kMeshMax = 8;
 
 // The view matrix's translation is the eye in camera axes: it must fit Q16.16.
-void check_view(const Mat4d& view, const Scene& sc) {
+void check_view(const Mat4d& view, const SceneSpec& sc) {
   for (size_t i = 12; i < 15; ++i)
     if (!(std::fabs(view[i]) <= kEyeMax))
       throw InputError(located(
@@ -113,7 +113,7 @@ std::uint8_t to8(double c) {
 }  // namespace
 
 std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat format) {
-  const Scene& sc = ls.scene;
+  const SceneSpec& sc = ls.scene;
   const std::string& file = sc.path;
   auto cs = std::make_unique<CoreScene>();
   const Mat4d view = look_at(sc.camera);
@@ -143,7 +143,7 @@ std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat fo
   env.light_count = static_cast<std::uint8_t>(sc.lights.size());
   const std::vector<EyeLight> eye = eye_lights(sc, view);  // the reference uses the same
   for (size_t i = 0; i < sc.lights.size(); ++i) {
-    const Light& l = sc.lights[i];
+    const LightSpec& l = sc.lights[i];
     const EyeLight& e = eye[i];
     const std::string field = "lights[" + std::to_string(i) + "]";
     fixel::Light& c = env.lights[i];
@@ -171,7 +171,7 @@ std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat fo
   for (size_t i = 0; i < sc.objects.size(); ++i) {
     const Object& ob = sc.objects[i];
     const CoreMesh& cm = *ls.core_meshes[i];
-    const Material& m = sc.materials.at(ob.material);
+    const MaterialSpec& m = sc.materials.at(ob.material);
     const std::string field = "materials." + ob.material;
     fixel::Material fm{};
     fm.ka = rgb_q16(m.ka, file, field + ".ka");
@@ -199,8 +199,8 @@ std::unique_ptr<CoreScene> make_core_scene(const LoadedScene& ls, PixelFormat fo
     so.mesh = &cs->meshes.back();
     so.model = to_q16(model_matrix(t), file, "objects[" + std::to_string(i) + "].transform");
     so.material = &cs->materials.back();
-    so.shading = ob.shading == Shading::flat      ? fixel::Shading::flat
-                 : ob.shading == Shading::gouraud ? fixel::Shading::gouraud
+    so.shading = ob.shading == ShadingSpec::flat      ? fixel::Shading::flat
+                 : ob.shading == ShadingSpec::gouraud ? fixel::Shading::gouraud
                                                   : fixel::Shading::phong;
     so.cull_backfaces = ob.cull;
     cs->objects.push_back(so);

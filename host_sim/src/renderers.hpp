@@ -21,7 +21,7 @@ namespace fixel::host {
 
 // A scene with every object's mesh built, all input validated.
 struct LoadedScene {
-  Scene scene;
+  SceneSpec scene;
   // core_meshes[i] belongs to scene.objects[i]; meshes[i] is exactly what it
   // holds, in double (dequantised), for the reference renderer.
   std::vector<std::shared_ptr<const CoreMesh>> core_meshes;

@@ -24,7 +24,7 @@ const std::set<std::string> kCovered = {"default",         "s1-sphere",    "spec
                                         "coloured-lights", "point-lights", "near-clip",
                                         "high-poly",       "obj-model"};
 
-void check_scene(const std::string& stem, std::optional<Shading> shading = std::nullopt) {
+void check_scene(const std::string& stem, std::optional<ShadingSpec> shading = std::nullopt) {
   LoadedScene ls = load_scene_and_meshes((kScenes / (stem + ".json")).string());
   if (shading) override_shading(ls.scene, *shading);
   const RenderOutput fx = render_fixed(ls, PixelFormat::rgb888);
@@ -70,13 +70,13 @@ TEST_CASE("compare goals: default") {
   check_scene("default");
 }
 TEST_CASE("compare goals: s1-sphere phong") {
-  check_scene("s1-sphere", Shading::phong);
+  check_scene("s1-sphere", ShadingSpec::phong);
 }
 TEST_CASE("compare goals: s1-sphere gouraud") {
-  check_scene("s1-sphere", Shading::gouraud);
+  check_scene("s1-sphere", ShadingSpec::gouraud);
 }
 TEST_CASE("compare goals: s1-sphere flat") {
-  check_scene("s1-sphere", Shading::flat);
+  check_scene("s1-sphere", ShadingSpec::flat);
 }
 TEST_CASE("compare goals: spec-sweep") {
   check_scene("spec-sweep");

@@ -281,9 +281,9 @@ bool same_as_fixel_sim(const std::string& json, const Frame& render_generated, s
     const auto ls = host::load_scene_and_meshes(json);
     for (auto mode : {Shading::flat, Shading::gouraud, Shading::phong}) {
       host::LoadedScene l2 = ls;
-      host::override_shading(l2.scene, mode == Shading::flat      ? host::Shading::flat
-                                       : mode == Shading::gouraud ? host::Shading::gouraud
-                                                                  : host::Shading::phong);
+      host::override_shading(l2.scene, mode == Shading::flat      ? host::ShadingSpec::flat
+                                       : mode == Shading::gouraud ? host::ShadingSpec::gouraud
+                                                                  : host::ShadingSpec::phong);
       const auto cs = host::make_core_scene(l2, l2.scene.format);
       host::CoreFrame cf(*cs);
       const RenderStats st = cf.render(cs->scene.background);

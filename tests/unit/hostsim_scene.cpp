@@ -60,7 +60,7 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST_CASE("a complete scene parses into every field") {
-  const Scene s = parse_scene(kScene, "dir/t.json");
+  const SceneSpec s = parse_scene(kScene, "dir/t.json");
   CHECK(s.width == 320);
   CHECK(s.height == 200);
   CHECK(s.format == PixelFormat::rgb565_be);
@@ -75,7 +75,7 @@ TEST_CASE("a complete scene parses into every field") {
   CHECK(s.lights[1].type == LightType::point);
   CHECK(s.lights[1].kq == 0.01);
   CHECK(s.lights[2].spot_cutoff_deg == 30);
-  const Material& m = s.materials.at("red");
+  const MaterialSpec& m = s.materials.at("red");
   CHECK(m.n == 1500.5);
   CHECK(m.model == SpecularModel::blinn);
   CHECK(m.ka[1] == 0.1);
@@ -83,17 +83,17 @@ TEST_CASE("a complete scene parses into every field") {
   CHECK(s.objects[0].mesh.kind == "torus");
   CHECK(s.objects[0].mesh.minor_radius == 0.3);
   CHECK(s.objects[0].transform.scale[1] == 2);
-  CHECK(s.objects[0].shading == Shading::gouraud);
+  CHECK(s.objects[0].shading == ShadingSpec::gouraud);
   CHECK_FALSE(s.objects[0].cull);
 }
 
 TEST_CASE("defaults fill what a minimal scene leaves out") {
-  const Scene s = parse_scene(
+  const SceneSpec s = parse_scene(
       R"({"materials": {"m": {}}, "objects": [{"mesh": {"type": "cube"}, "material": "m"}]})",
       "t.json");
   CHECK(s.width == 240);
   CHECK(s.format == PixelFormat::rgb888);
-  CHECK(s.objects[0].shading == Shading::phong);
+  CHECK(s.objects[0].shading == ShadingSpec::phong);
   CHECK(s.objects[0].cull);
   CHECK(s.materials.at("m").n == 1);
 }

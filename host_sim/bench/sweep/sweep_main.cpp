@@ -194,7 +194,7 @@ int run(const Options& o) {
               << std::setw(10) << "side" << std::setw(10) << "tris" << std::setw(10) << "covered" << std::setw(8) << "RAM B";
     if (counting) std::cout << std::setw(14) << "Ir/frame" << std::setw(10) << "Ir/px" << std::setw(10) << "Ir/tri\n";
     else std::cout << std::setw(14) << "fixed ns" << std::setw(10) << "ns/px" << std::setw(14) << "float ns" << std::setw(13) << "float/fixed\n";
-    for (host::Shading mode : {host::Shading::flat, host::Shading::gouraud, host::Shading::phong}) {
+    for (host::ShadingSpec mode : {host::ShadingSpec::flat, host::ShadingSpec::gouraud, host::ShadingSpec::phong}) {
       std::vector<Result> rs;
       for (auto pt : sw.points) {
         pt.first.shading = mode;

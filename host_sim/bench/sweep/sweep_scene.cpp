@@ -19,7 +19,7 @@ SweepPoint with_triangles(SweepPoint p, long triangles) {
 
 host::LoadedScene make_sweep_scene(const SweepPoint& p) {
   host::LoadedScene ls;
-  host::Scene& s = ls.scene;
+  host::SceneSpec& s = ls.scene;
   s.path = "sweep";
   s.width = s.height = p.side;
   s.format = PixelFormat::rgb565_be;
@@ -31,7 +31,7 @@ host::LoadedScene make_sweep_scene(const SweepPoint& p) {
   s.camera.far_plane = 100;
   s.ambient = {0.1, 0.1, 0.1};
   for (int i = 0; i < p.lights; ++i) {
-    host::Light l;
+    host::LightSpec l;
     l.type = host::LightType::directional;
     const double a = 6.2831853 * i / p.lights;
     // Around (1, 1, 1): tilted by up to 0.3 rad in a circle, so every light lights the front.
@@ -40,7 +40,7 @@ host::LoadedScene make_sweep_scene(const SweepPoint& p) {
     l.intensity = {k, k, k};
     s.lights.push_back(l);
   }
-  host::Material m;
+  host::MaterialSpec m;
   m.kd = {0.7, 0.35, 0.14};
   m.ka = m.kd;
   m.ks = {0.5, 0.5, 0.5};

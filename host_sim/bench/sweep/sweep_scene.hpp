@@ -12,7 +12,7 @@ struct SweepPoint {
   int side = 240;          // output width = height
   int segments = 48, rings = 24;
   int lights = 1;          // directional lights, spread around (1, 1, 1), total intensity 1
-  host::Shading shading = host::Shading::phong;
+  host::ShadingSpec shading = host::ShadingSpec::phong;
 };
 
 // Sphere tessellation with about `triangles` triangles (segments = 2 rings).

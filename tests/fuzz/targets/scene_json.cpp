@@ -44,7 +44,7 @@ FIXEL_FUZZ_TARGET(scene_json) {
     FUZZ_CHECK(std::string(e.what()).rfind(kPath, 0) == 0, "error does not name the file");
     return;
   }
-  const Scene& s = ls.scene;
+  const SceneSpec& s = ls.scene;
   FUZZ_CHECK(s.width >= 1 && s.width <= kMaxSceneSide && s.height >= 1 && s.height <= kMaxSceneSide, "size limits");
   FUZZ_CHECK(s.lights.size() <= static_cast<size_t>(kMaxLights), "light limit");
   FUZZ_CHECK(s.objects.size() <= static_cast<size_t>(kMaxObjects), "object limit");
