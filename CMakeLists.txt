@@ -9,7 +9,8 @@
 # With FIXEL_CORE_ONLY=ON (the default when fixel is not the top-level project, e.g.
 # FetchContent) only core/ is configured: no host dependency is looked for.
 cmake_minimum_required(VERSION 3.25)
-project(fixel VERSION 0.1.0 LANGUAGES C CXX)
+include(${CMAKE_CURRENT_LIST_DIR}/cmake/FixelVersion.cmake)
+project(fixel VERSION ${FIXEL_VERSION} LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

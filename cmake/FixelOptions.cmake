@@ -21,9 +21,6 @@ option(FIXEL_CORE_ONLY "Configure only fixel::core (no host or firmware parts)" 
 
 include(FixelCoreFlags)
 
-# Host-side code (host_sim, boards, tests) may use the full standard library.
-set(FIXEL_HOST_WARNINGS -Wall -Wextra -Wno-sign-compare)
-
 if(FIXEL_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
   # -fno-sanitize=vptr: core/ is built with -fno-rtti, so its polymorphic
   # classes (LineSink, Panel, Bus) have no typeinfo for UBSan's vptr check.

@@ -9,7 +9,8 @@
 # the consumer's own code.
 cmake_minimum_required(VERSION 3.16)
 if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
-  project(fixel_core VERSION 0.1.0 LANGUAGES CXX)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/FixelVersion.cmake)
+  project(fixel_core VERSION ${FIXEL_VERSION} LANGUAGES CXX)
 endif()
 set(FIXEL_CMAKE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../cmake)
 if(NOT DEFINED FIXEL_CORE_FLAGS)

@@ -22,7 +22,7 @@ target_precompile_headers(fixel_test_main PRIVATE support/fixel_catch.hpp)
 # GCC 12 at -O1 + ASan also reports a false -Wmaybe-uninitialized inside
 # Catch2's own run code there.
 set_source_files_properties(support/catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
-                            COMPILE_OPTIONS -Wno-maybe-uninitialized)
+                            COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 get_property(FIXEL_BOARD_LIBS GLOBAL PROPERTY FIXEL_BOARD_LIBS)
 
@@ -48,6 +48,11 @@ foreach(label unit accuracy image driver qemu fuzz packaging rp2040)
       PROPERTIES LABELS ${label} TIMEOUT 300)
   endforeach()
 endforeach()
+
+# The version the CMake package carries is the one the library reports.
+if(TARGET test_unit_version)
+  target_compile_definitions(test_unit_version PRIVATE FIXEL_PROJECT_VERSION="${PROJECT_VERSION}")
+endif()
 
 # fixel-show's command line is tested on the built program itself.
 if(TARGET test_driver_show_cli AND TARGET fixel-show)

@@ -22,7 +22,7 @@ bool fb_pixel_format(const FbGeometry& g, PixelFormat* out, std::string* why) {
 }
 
 FbPanel::FbPanel(uint8_t* mem, size_t mem_size, const FbGeometry& g, uint16_t x0, uint16_t y0, uint16_t w, uint16_t h)
-    : mem_(mem), size_(mem_size), g_(g), x0_(x0), y0_(y0), w_(w), h_(h) {
+    : mem_(mem), g_(g), x0_(x0), y0_(y0), w_(w), h_(h) {
   if (!fb_pixel_format(g, &format_, &error_)) {
     status_ = BusStatus::protocol;
   } else if (static_cast<uint64_t>(g.yres) * g.line_length > mem_size ||

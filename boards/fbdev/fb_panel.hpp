@@ -39,7 +39,6 @@ class FbPanel final : public display::Panel {
 
  private:
   uint8_t* mem_;
-  size_t size_;
   FbGeometry g_;
   uint16_t x0_, y0_, w_, h_;
   PixelFormat format_ = PixelFormat::rgb565_le;

@@ -10,4 +10,6 @@ TEST_CASE("version string is semantic major.minor.patch") {
   int dots = 0;
   for (const char* p = v; *p; ++p) dots += (*p == '.');
   CHECK(dots == 2);
+  // The CMake project's version (and so fixelConfigVersion.cmake and fixel-core.pc).
+  CHECK(std::strcmp(v, FIXEL_PROJECT_VERSION) == 0);
 }
