@@ -1,6 +1,7 @@
 // The scanline renderer (see renderer.hpp for the pipeline and the RAM formula).
 #include "fixel/renderer.hpp"
 
+#include "fixel/light_space.hpp"
 #include "fixel/lighting_fast.hpp"
 #include "fixel/raster_active.hpp"
 #include "fixel/raster_span.hpp"
@@ -1117,6 +1118,8 @@ Renderer::Renderer(const RendererLimits& limits, void* arena, size_t arena_size)
 
 bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& sink,
                       RenderStats* stats) noexcept {
+  // World-space lights: moved into eye space once per frame (light_space.hpp).
+  if (has_world_lights(scene.lighting)) return render_with_eye_lights(*this, scene, target, sink, stats);
   RenderStats local;
   RenderStats& st = stats != nullptr ? *stats : local;
   st = RenderStats{};

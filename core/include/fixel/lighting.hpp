@@ -1,6 +1,9 @@
 // fixel/lighting.hpp: the Phong / Blinn illumination model, general evaluation.
 //
-// Owns: Material, Light, LightingEnv, shade() and shade_q24(). Per RGB channel:
+// Owns: Material, Light, LightingEnv (with their named builders: Material::phong / blinn,
+// Light::directional / point / spot, LightingEnv::with_ambient / add), LightSpace, shade() and
+// shade_q24(). shade() takes every light in eye space; a light marked LightSpace::world is
+// moved there by the renderer once per frame (light_space.hpp). Per RGB channel:
 //   I = Ie + Ia Ka + sum_i att_i spot_i [ Ip_i Kd max(N.L_i, 0) + Ip_i Ks max(R_i.V, 0)^n ]
 //   R = 2 (N.L) N - L (Phong) or N.H with H = normalize(L + V) (Blinn), per material;
 //   the specular term is 0 where N.L <= 0.
@@ -55,19 +58,68 @@ struct Material {
   uint32_t shininess_q16;  // n, Q16.16, any real value in [1, 2000] (clamped)
   SpecularModel model;
   const SpecTable* spec;   // table built for shininess_q16; nullptr: exact slow pow
+
+  // Named builders: each value once, the exponent taken from the table it was built for
+  // (make_spec_table(n_q16): constexpr, so `static constexpr SpecTable t = ...` is in flash),
+  // so shininess_q16 and the table cannot disagree. No emission; with_emission adds it.
+  static constexpr Material phong(RgbQ16 ka, RgbQ16 kd, RgbQ16 ks, const SpecTable& table) noexcept {
+    return Material{ka, kd, ks, RgbQ16{}, table.n_q16, SpecularModel::phong, &table};
+  }
+  static constexpr Material blinn(RgbQ16 ka, RgbQ16 kd, RgbQ16 ks, const SpecTable& table) noexcept {
+    return Material{ka, kd, ks, RgbQ16{}, table.n_q16, SpecularModel::blinn, &table};
+  }
+  // Without a table: the exact integer pow per evaluation (slow; lighting.hpp).
+  static constexpr Material phong_exact(RgbQ16 ka, RgbQ16 kd, RgbQ16 ks, uint32_t n_q16) noexcept {
+    return Material{ka, kd, ks, RgbQ16{}, n_q16, SpecularModel::phong, nullptr};
+  }
+  constexpr Material with_emission(RgbQ16 emission) const noexcept {
+    Material m = *this;
+    m.ie = emission;
+    return m;
+  }
 };
 
 enum class LightType : uint8_t { directional, point, spot };
+
+// Where a light's direction and position are given. eye: as shade() takes them (the default,
+// and what every light was before world space existed); world: the renderer moves the light
+// into eye space once per frame with the camera's view (light_space.hpp: the direction by the
+// view's linear part, renormalised; the position by the full view transform).
+enum class LightSpace : uint8_t { eye, world };
 
 struct Light {
   LightType type;
   RgbQ16 intensity;        // Ip per channel
   Vec3<Q2_30> direction;   // directional: unit vector toward the light;
                            // spot: unit axis, pointing from the light into the scene
-  Vec3<Q16_16> position;   // point and spot: eye space
+  Vec3<Q16_16> position;   // point and spot: in `space`
   Q16_16 kc, kl, kq;       // attenuation coefficients (point and spot), >= 0
   Q2_30 spot_cos_cutoff;   // spot: lit where -L.D >= cos(cutoff)
   uint8_t spot_exponent;   // spot: integer exponent 0..128 (clamped)
+  LightSpace space = LightSpace::eye;  // the space of direction and position
+
+  // Named builders (each value once). Directions are normalised here, so any nonzero vector
+  // will do, e.g. {-1, 1, 2} toward the light. No attenuation (kc = kl = kq = 0 means 1);
+  // with_attenuation adds it.
+  static constexpr Light directional(RgbQ16 ip, Vec3<Q16_16> toward_light, LightSpace sp = LightSpace::eye) noexcept {
+    return Light{LightType::directional, ip, normalize(toward_light), {}, {}, {}, {}, {}, 0, sp};
+  }
+  static constexpr Light point(RgbQ16 ip, Vec3<Q16_16> at, LightSpace sp = LightSpace::eye) noexcept {
+    return Light{LightType::point, ip, {}, at, {}, {}, {}, {}, 0, sp};
+  }
+  // A spot at `at` pointing along `axis` (into the scene), lit where the angle to the axis is
+  // within cutoff (cos_cutoff = cos_turn(cutoff), turn.hpp), falloff (-L.D)^exponent.
+  static constexpr Light spot(RgbQ16 ip, Vec3<Q16_16> at, Vec3<Q16_16> axis, Q2_30 cos_cutoff, uint8_t exponent,
+                              LightSpace sp = LightSpace::eye) noexcept {
+    return Light{LightType::spot, ip, normalize(axis), at, {}, {}, {}, cos_cutoff, exponent, sp};
+  }
+  constexpr Light with_attenuation(Q16_16 c, Q16_16 l, Q16_16 q) const noexcept {
+    Light r = *this;
+    r.kc = c;
+    r.kl = l;
+    r.kq = q;
+    return r;
+  }
 };
 
 constexpr int kMaxLights = 8;
@@ -80,6 +132,21 @@ struct LightingEnv {
   uint8_t light_count;      // 0..8 (clamped)
   Viewer viewer;
   Vec3<Q2_30> view_dir;     // infinite viewer: unit vector toward the viewer, e.g. (0, 0, 1)
+
+  // Ambient Ia, no lights yet, the usual infinite viewer: view_dir (0, 0, 1) in eye space.
+  static constexpr LightingEnv with_ambient(RgbQ16 ia) noexcept {
+    LightingEnv e{};
+    e.ambient = ia;
+    e.viewer = Viewer::infinite;
+    e.view_dir = {Q2_30::zero(), Q2_30::zero(), Q2_30::one()};
+    return e;
+  }
+  // Appends a light; false (nothing changed) when all kMaxLights are taken.
+  constexpr bool add(const Light& l) noexcept {
+    if (light_count >= kMaxLights) return false;
+    lights[light_count++] = l;
+    return true;
+  }
 };
 
 // Unit vector toward the viewer at eye-space point p.

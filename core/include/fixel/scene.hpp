@@ -3,9 +3,11 @@
 // lights and the illumination model are lighting.hpp's (Material, LightingEnv).
 //
 // Conventions: the camera (camera.hpp) maps world to eye space; object models map model to
-// world space; the lights of Scene::lighting are given in EYE space (directions toward the
-// light, positions), as lighting.hpp evaluates them, and view_dir is (0, 0, 1) for the usual
-// infinite viewer. Normals for lighting are eye-space unit vectors.
+// world space; each light of Scene::lighting is given in eye space (the default) or in world
+// space (Light::space = LightSpace::world: the renderer moves it into eye space with
+// camera.view once per frame, light_space.hpp); directions point toward the light. view_dir
+// is in eye space, (0, 0, 1) for the usual infinite viewer. Normals for lighting are eye-space
+// unit vectors.
 #pragma once
 
 #include <stdint.h>
