@@ -1,11 +1,10 @@
 // An OBJ model turning about its vertical axis, rendered by the fixed-point core into PNGs.
 //   rotate_obj SCENE.json FRAMES OUTDIR   (the scene's first object turns; see obj-model.json)
-#include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "fixel/transform.hpp"
 #include "model/errors.hpp"
-#include "model/fixed_convert.hpp"
 #include "src/core_scene.hpp"
 
 int main(int argc, char** argv) {
@@ -18,12 +17,8 @@ int main(int argc, char** argv) {
     host::CoreFrame frame(*cs);
     const int frames = std::stoi(argv[2]);
     for (int f = 0; f < frames; ++f) {
-      const double a = 2 * M_PI * f / frames;  // this frame's angle about the model's y axis
-      Mat4<Q16_16> turn = Mat4<Q16_16>::identity();
-      turn.m[0][0] = turn.m[2][2] = to_fixed_sat<Q16_16>(std::cos(a));
-      turn.m[0][2] = to_fixed_sat<Q16_16>(std::sin(a));
-      turn.m[2][0] = to_fixed_sat<Q16_16>(-std::sin(a));
-      cs->objects[0].model = mul<Q16_16>(base, turn);
+      // This frame's model: f/frames of a turn about the model's y axis, then the scene's own.
+      cs->objects[0].model = compose(base, rotation_y(Turn::ratio(f, frames)));
       const RenderStats stats = frame.render(cs->scene.background);
       const std::string path = std::string(argv[3]) + "/frame-" + std::to_string(f) + ".png";
       host::write_png(path, host::unpack_frame(frame.pixels(), cs->target.width, cs->target.height,

@@ -1,6 +1,7 @@
 // fixel quick start: a lit cube, rendered a line at a time into a PPM image on stdout.
 #include <stdio.h>
 #include "fixel/renderer.hpp"
+#include "fixel/transform.hpp"
 using namespace fixel;
 struct PpmSink final : LineSink {  // gets each finished line; a panel driver would send it on
   bool begin_frame(const FrameInfo& f) noexcept override { return printf("P6 %d %d 255\n", f.width, f.height) > 0; }
@@ -15,15 +16,12 @@ int main() {
   const Mesh mesh{pos, nullptr, tri, 8, 12};
   static constexpr SpecTable spec = make_spec_table(32 << 16);  // exponent 32, built at compile time
   const auto c = [](int32_t per_mille) { return Q16_16::ratio(per_mille, 1000); };
-  const Material mat{{c(100), c(50), c(50)}, {c(800), c(300), c(200)}, {c(500), c(500), c(500)}, {}, 32 << 16, SpecularModel::phong, &spec};
-  SceneObject obj{&mesh, Mat4<Q16_16>::identity(), &mat, Shading::flat, true};
-  const int16_t rot[3][3] = {{819, 0, 574}, {243, 906, -347}, {-520, 423, 742}};  // 35 deg about y, then 25 about x
-  for (int i = 0; i < 3; ++i) for (int j = 0; j < 3; ++j) obj.model.m[i][j] = c(rot[i][j]);
-  obj.model.m[2][3] = Q16_16::from_int(-2);  // 2 units in front of the camera, which looks down -z
-  Scene scene{&obj, 1, Camera{}, LightingEnv{}, {20, 20, 40}};
-  scene.lighting.ambient = {c(1000), c(1000), c(1000)};
-  scene.lighting.lights[0] = Light{LightType::directional, {c(1000), c(1000), c(1000)}, {Q2_30::ratio(-36, 100), Q2_30::ratio(48, 100), Q2_30::ratio(80, 100)}, {}, {}, {}, {}, {}, 0};
-  scene.lighting.light_count = 1; scene.lighting.view_dir = {{}, {}, Q2_30::one()};  // eye space, like the light
+  const Material mat = Material::phong({c(100), c(50), c(50)}, {c(800), c(300), c(200)}, {c(500), c(500), c(500)}, spec);
+  const SceneObject obj{&mesh, compose(rotation_x(Turn::degrees(25)), rotation_y(Turn::degrees(35))), &mat, Shading::flat, true};  // 35 deg about y, then 25 about x
+  Scene scene{&obj, 1, Camera{}, LightingEnv::with_ambient({c(1000), c(1000), c(1000)}), {20, 20, 40}};
+  const Vec3<Q16_16> eye{{}, {}, Q16_16::from_int(2)}, up{{}, Q16_16::one(), {}};  // the camera 2 units up the z axis
+  scene.camera = perspective(look_at(eye, {}, up), Turn::degrees(90), 240, c(100), Q16_16::from_int(100));  // 90 deg fov
+  scene.lighting.add(Light::directional({c(1000), c(1000), c(1000)}, {c(-360), c(480), c(800)}, LightSpace::world));  // a world-space sun
   RendererLimits limits; limits.max_vertices = 8; limits.max_triangles = 12;  // 240 x 240, a line at a time
   static uint8_t arena[16384]; Renderer renderer(limits, arena, sizeof arena); PpmSink sink;
   return renderer.ok() && renderer.render(scene, RenderTarget{240, 240, PixelFormat::rgb888}, sink, nullptr) ? 0 : 1;

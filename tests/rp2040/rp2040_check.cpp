@@ -3,8 +3,8 @@
 // pin's edges, the frame ends) into fixel's ST7789 simulator (host_sim/devsim), and
 // requires, for every frame, the glass to equal the host's own render of the same baked
 // scene and model matrix (examples/pico/src/spin.hpp), bit for bit; the firmware's stats
-// (UART lines) to equal the host's; no protocol error; the rotation table to be the
-// rounded cosines and sines.
+// (UART lines) to equal the host's; no protocol error; the spin's rotations to be within
+// the core's bound of double.
 //
 //   rp2040_check --log spi.log --uart uart.txt --frames 3
 // Exit: 0 all equal, 1 a mismatch, 2 unreadable or incomplete input (named on stderr).
@@ -94,17 +94,23 @@ std::vector<DeviceStats> read_stats(const std::string& path) {
   return v;
 }
 
-int check_table() {
+// The spin's rotations (the core's table sine, spin.hpp) against double: every entry of
+// rotation_x / rotation_y at each of the 12 steps within transform.hpp's 2^-16.
+int check_rotations() {
   int bad = 0;
   for (uint32_t k = 0; k < fixel_pico::kSpinSteps; ++k) {
-    const double a = 3.14159265358979323846 * 30.0 * k / 180.0;
-    const auto c = static_cast<int32_t>(std::lround(std::cos(a) * 65536.0));
-    const auto s = static_cast<int32_t>(std::lround(std::sin(a) * 65536.0));
-    if (c != fixel_pico::kSpinQ16[k].cos_q16 || s != fixel_pico::kSpinQ16[k].sin_q16) {
-      std::printf("FAIL rotation table entry %u: {%d, %d}, expected {%d, %d}\n", k, fixel_pico::kSpinQ16[k].cos_q16,
-                  fixel_pico::kSpinQ16[k].sin_q16, c, s);
-      ++bad;
-    }
+    const double a = 2 * 3.14159265358979323846 * k / fixel_pico::kSpinSteps, c = std::cos(a), s = std::sin(a);
+    const auto rx = fixel::rotation_x(fixel_pico::spin_angle(k)), ry = fixel::rotation_y(fixel_pico::spin_angle(k));
+    const double want_x[3][3] = {{1, 0, 0}, {0, c, -s}, {0, s, c}}, want_y[3][3] = {{c, 0, s}, {0, 1, 0}, {-s, 0, c}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const double ex = std::fabs(rx.m[i][j].raw / 65536.0 - want_x[i][j]);
+        const double ey = std::fabs(ry.m[i][j].raw / 65536.0 - want_y[i][j]);
+        if (ex > 1.0 / 65536 || ey > 1.0 / 65536) {
+          std::printf("FAIL rotation step %u entry (%d, %d): errors %.3g, %.3g, bound 2^-16\n", k, i, j, ex, ey);
+          ++bad;
+        }
+      }
   }
   return bad;
 }
@@ -127,7 +133,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  int failures = check_table();
+  int failures = check_rotations();
   for (const auto& e : sim.errors()) {
     std::printf("FAIL ST7789 protocol: %s\n", e.c_str());
     ++failures;
