@@ -14,10 +14,14 @@ Light light_to_eye(const Light& l, const Mat4<Q16_16>& view) noexcept {
   return e;
 }
 
+void move_lights_to_eye(LightingEnv& env, const Mat4<Q16_16>& view) noexcept {
+  const int n = env.light_count < kMaxLights ? env.light_count : kMaxLights;
+  for (int i = 0; i < n; ++i) env.lights[i] = light_to_eye(env.lights[i], view);
+}
+
 LightingEnv lights_to_eye(const LightingEnv& env, const Mat4<Q16_16>& view) noexcept {
   LightingEnv e = env;
-  const int n = env.light_count < kMaxLights ? env.light_count : kMaxLights;
-  for (int i = 0; i < n; ++i) e.lights[i] = light_to_eye(env.lights[i], view);
+  move_lights_to_eye(e, view);
   return e;
 }
 
@@ -30,8 +34,8 @@ bool has_world_lights(const LightingEnv& env) noexcept {
 
 bool render_with_eye_lights(Renderer& r, const Scene& scene, const RenderTarget& target, LineSink& sink,
                             RenderStats* stats) noexcept {
-  Scene eye = scene;
-  eye.lighting = lights_to_eye(scene.lighting, scene.camera.view);
+  Scene eye = scene;  // in place: one copy of the scene on the stack
+  move_lights_to_eye(eye.lighting, scene.camera.view);
   return r.render(eye, target, sink, stats);
 }
 

@@ -1,10 +1,11 @@
 // fixel/light_space.hpp: lights given in world space, moved into eye space once per frame.
 //
-// Owns: light_to_eye / lights_to_eye (the transform of a light by the camera's view) and
-// render_with_eye_lights, the renderer's hook: Renderer::render() hands a scene with any
-// LightSpace::world light to it, which renders a copy of the scene whose lights are all in eye
-// space (the copy is on this function's stack, about sizeof(Scene) = 0.6 KiB, only for such
-// scenes; a scene of eye-space lights renders as before, bit for bit).
+// Owns: light_to_eye / move_lights_to_eye / lights_to_eye (the transform of lights by the
+// camera's view) and render_with_eye_lights, the renderer's hook: Renderer::render() hands a
+// scene with any LightSpace::world light to it, which renders a copy of the scene whose lights
+// are all in eye space. The copy is on this function's stack (632 bytes on Cortex-M0 -Os,
+// sizeof(Scene) = 596, measured with -fstack-usage), only for such scenes; a scene of
+// eye-space lights renders as before, bit for bit, with no extra stack.
 //
 // Transform (view = Camera::view, world -> eye, rows 0..2 affine, Q16.16):
 //   direction (directional light; spot axis): normalize(V3 d), V3 the view's linear part,
@@ -27,7 +28,8 @@ struct Scene;
 
 // One light in eye space (a LightSpace::eye light is returned as it is).
 Light light_to_eye(const Light& l, const Mat4<Q16_16>& view) noexcept;
-// Every light of env in eye space; the rest of env unchanged.
+// Every light of env in eye space; the rest of env unchanged (in place, or as a copy).
+void move_lights_to_eye(LightingEnv& env, const Mat4<Q16_16>& view) noexcept;
 LightingEnv lights_to_eye(const LightingEnv& env, const Mat4<Q16_16>& view) noexcept;
 // Whether any of env's first light_count lights is given in world space.
 bool has_world_lights(const LightingEnv& env) noexcept;
