@@ -134,7 +134,9 @@ class Renderer {
   // (nothing is dropped for lack of room). A frame the limits cannot hold (size, vertex or
   // triangle counts, the arena, a bad camera) is refused before anything is sent
   // (stats->frame_refused; stats->failed_limit, limit_value and needed say which limit and
-  // what the frame needs). `stats` may be null.
+  // what the frame needs). `stats` may be null. A scene with LightSpace::world lights is
+  // rendered as a copy with those lights in eye space (light_space.hpp: 632 bytes more stack
+  // on Cortex-M0 for such frames).
   bool render(const Scene& scene, const RenderTarget& target, LineSink& sink,
               RenderStats* stats) noexcept;
 
