@@ -112,7 +112,7 @@ RgbQ24 shade_q24(const Material& m, const LightingEnv& env, Vec3<Q2_30> n, Vec3<
       };
       l = {comp(dl.x), comp(dl.y), comp(dl.z)};
       // d (Q16.16) = len2 * rsqrt(len2): len2 has >= 30 significant bits after the shift.
-      const int bits = 64 - detail::clz64(len2);
+      const int bits = 64 - clz64(len2);
       const int drop = bits > 31 ? bits - 31 : 0;
       const uint64_t l2 = shr64(len2, drop);
       const int64_t d_q16 = mul_scale(static_cast<int32_t>(l2), 32 - drop, r, 16);

@@ -2,6 +2,7 @@
 #include "fixel/raster_span.hpp"
 
 #include "fixel/recip.hpp"
+#include "fixel/rsqrt.hpp"
 
 namespace fixel {
 namespace {
@@ -202,7 +203,7 @@ struct GouraudEval {
       out[2] = channel<false>(nb + db * u, gs, 0, r);
       return;
     }
-    const int sh = 16 - __builtin_clz(q);  // bits(D) - 16
+    const int sh = 16 - clz32_nonzero(q);  // bits(D) - 16
     const int shr = sh > 0 ? sh : 0, shl = sh < 0 ? -sh : 0;
     q = (q >> shr) << shl;          // [2^15, 2^16)
     const uint32_t r = recip31(q);  // (2^15, 2^16]
@@ -339,77 +340,12 @@ inline NormalRun normal_run(const ActiveTriangle& a, int32_t y, int32_t x0, int3
   return {{at(0), at(1), at(2)}, {p[0].dx, p[1].dx, p[2].dx}, static_cast<int64_t>(dd)};
 }
 
-// 2^29 / sqrt(u / 2^32) for u in [2^30, 2^32): Q1.29 in [2^29, 2^30], so that it multiplies
-// signed values without a clamp. Seed (Q2.30): linear between 193 knots at u = j / 256,
-// j = 64 .. 256 (Q1.15; the first, 2.0, stored as 65535), within 2.3e-5 of the rsqrt
-// (h^2 / 8 max |f'' / f| = 2^-19 * 12 at u = 1/4, plus the knot rounding); then one Newton
-// step y <- y (3 - u y^2) / 2 (error -1.5 e^2 = 8e-10) with the products rounded. Measured
-// over every u: relative error in [-1.9e-9, 1.4e-9] (tests/unit/raster_span.cpp checks random
-// inputs against 2.5e-9). 386 bytes of table, four multiplies (one 32-bit, three 32x32->64).
-struct RsqrtKnots {
-  uint16_t v[193];
-};
-constexpr RsqrtKnots make_rsqrt_knots() noexcept {
-  RsqrtKnots t{};
-  for (uint32_t j = 0; j < 193; ++j) {
-    // round(2^15 sqrt(256 / (j + 64))) = round(sqrt(2^38 / (j + 64))), from the square root
-    // of four times that, truncated, then halved with rounding (as make_rsqrt_seed).
-    const uint64_t r = detail::isqrt64((uint64_t{1} << 40) / (j + 64));
-    const uint64_t k = (r + 1) / 2;
-    t.v[j] = static_cast<uint16_t>(k > 65535 ? 65535 : k);
-  }
-  return t;
-}
-constexpr RsqrtKnots kRsqrtKnots = make_rsqrt_knots();
-
-// umul32_wide with Cortex-M0's body inlined also at -Os (a call per product otherwise), for
-// the per-pixel rsqrt only: making umul32_wide itself always_inline measured no faster on the
-// M0, 580 bytes larger there, and slower on the M3.
-__attribute__((always_inline)) inline uint64_t umul_wide_inl(uint32_t a, uint32_t b) noexcept {
-  return kNoLongMultiply ? umul32_wide_portable(a, b) : umul32_wide(a, b);
-}
-
-inline uint32_t rsqrt_mant1(uint32_t u) noexcept {
-  const uint32_t j = (u >> 24) - 64, f = (u >> 8) & 0xFFFFu;
-  const uint32_t a = kRsqrtKnots.v[j], b = kRsqrtKnots.v[j + 1];
-  const uint32_t y = (a << 15) - (((a - b) * f) >> 1);  // a - b <= 2^9: the product < 2^25
-  const uint32_t t = static_cast<uint32_t>((umul_wide_inl(u, y) + (uint64_t{1} << 31)) >> 32);
-  const uint32_t w = static_cast<uint32_t>((umul_wide_inl(t, y) + (uint64_t{1} << 29)) >> 30);
-  const uint32_t z = (3u << 30) - w;  // 3 - u y^2, Q2.30
-  return static_cast<uint32_t>((umul_wide_inl(y, z) + (uint64_t{1} << 31)) >> 32);  // y z / 2
-}
-
-#if !FIXEL_64BIT  // only cos_scale's 32-bit path needs it (an unused function elsewhere)
-// clz(v) & ~1 for v != 0: the even shift that puts v in [2^30, 2^32). Cortex-M0 has no CLZ
-// (__builtin_clz is a library call there): four halving steps instead, the same value.
-__attribute__((always_inline)) inline int even_clz(uint32_t v) noexcept {
-#if FIXEL_ARM_BASELINE
-  int k = 0;
-  if (v < (1u << 16)) {
-    v <<= 16;
-    k += 16;
-  }
-  if (v < (1u << 24)) {
-    v <<= 8;
-    k += 8;
-  }
-  if (v < (1u << 28)) {
-    v <<= 4;
-    k += 4;
-  }
-  return v < (1u << 30) ? k + 2 : k;
-#else
-  return __builtin_clz(v) & ~1;
-#endif
-}
-#endif
-
 // The cosines' common factor at one pixel, from |u|^2 (Q60, u in Q30 units): with the even
 // shift k that puts |u|^2 << k in [2^62, 2^64), u' = u 2^(k/2) has |u'| in [2^31, 2^32), so
 // a dot d = u.l (Q60, |l| = 1 in Q2.30) gives d' = d 2^(k/2) >> 32 = d >> shift with
 // |d'| <= |l| <= 2^30 + 2 and 30 significant bits, and cos = d' mant / 2^29 in Q2.30.
 struct CosScale {
-  int32_t mant;  // 2^61 / |u'| (rsqrt_mant1 of the top 32 bits of |u'|^2); 0: no direction
+  int32_t mant;  // 2^61 / |u'| (rsqrt_mant_q29 of the top 32 bits of |u'|^2); 0: no direction
   int shift;     // 32 - k / 2, in [2, 30]
 };
 __attribute__((always_inline)) inline CosScale cos_scale(int64_t len2_q60) noexcept {
@@ -419,22 +355,22 @@ __attribute__((always_inline)) inline CosScale cos_scale(int64_t len2_q60) noexc
   // every cosine is 0 (mant 0).
   if (x - 4u >= (uint64_t{1} << 60) - 4u) return {0, 2};
 #if FIXEL_64BIT
-  const int k = __builtin_clzll(x) & ~1;  // [4, 60]
+  const int k = clz64(x) & ~1;  // [4, 60]
   const uint32_t top = static_cast<uint32_t>((x << k) >> 32);
 #else  // the same on 32-bit halves (no 64-bit shift by a variable: a library call on M0)
   const uint32_t hi = static_cast<uint32_t>(x >> 32), lo = static_cast<uint32_t>(x);
   int k = 0;
   uint32_t top = 0;
   if (hi != 0) {  // hi < 2^28: k in [4, 30]
-    k = even_clz(hi);
+    k = even_clz32(hi);
     top = (hi << k) | (lo >> (32 - k));
   } else {  // lo >= 4: k in [32, 60]
-    const int k2 = even_clz(lo);
+    const int k2 = even_clz32(lo);
     k = 32 + k2;
     top = lo << k2;
   }
 #endif
-  return {static_cast<int32_t>(rsqrt_mant1(top)), 32 - k / 2};
+  return {static_cast<int32_t>(rsqrt_mant_q29(top)), 32 - k / 2};
 }
 // dot / |u| in Q2.30 (rounded half up) for a dot (Q60) of u with a unit Q2.30 vector. A dot
 // outside |u| |l| (a degenerate entry) gives some value modulo 2^32, without UB.
@@ -578,11 +514,16 @@ __attribute__((noinline)) void shade_phong_fast(const SpanContext& c, const Acti
 
 // Eye position of the centre of pixel (x, y) at depth z (near / w, Q0.28).
 Vec3<Q16_16> eye_at_pixel(const Viewport& vp, int32_t x, int32_t y, int32_t z) noexcept {
-  const int64_t w = z > 0 ? (int64_t{vp.near_plane.raw} << 28) / z : vp.far_plane.raw;
+  // The same integers as the plain 64-bit expressions, without library products or
+  // divisions where the operands fit 32 bits (always, for depths on screen).
+  const int64_t w = z > 0 ? div64_den32(int64_t{vp.near_plane.raw} << 28, z) : vp.far_plane.raw;
   // (x + 0.5 - W/2) w / f = (2x + 1 - W) w 2^15 / f.raw in Q16.
   const int64_t f = vp.focal_px.raw;
-  const int64_t ex = div_round64(int64_t{2 * x + 1 - vp.width} * w * 32768, f);
-  const int64_t ey = div_round64(int64_t{vp.height - 2 * y - 1} * w * 32768, f);
+  auto times_w = [w](int32_t c) {
+    return (w >= INT32_MIN && w <= INT32_MAX ? smul32_wide(c, static_cast<int32_t>(w)) : c * w) * 32768;
+  };
+  const int64_t ex = div_round64_den32(times_w(2 * x + 1 - vp.width), f);
+  const int64_t ey = div_round64_den32(times_w(vp.height - 2 * y - 1), f);
   return {Q16_16::from_raw(saturate<int32_t>(ex)), Q16_16::from_raw(saturate<int32_t>(ey)),
           Q16_16::from_raw(saturate<int32_t>(-w))};
 }
@@ -609,7 +550,7 @@ void shade_phong_general(const SpanContext& c, const ActiveTriangle& a, int32_t 
 }  // namespace
 
 uint32_t span_rsqrt_mant(uint32_t u) noexcept {
-  return rsqrt_mant1(u);
+  return rsqrt_mant_q29(u);
 }
 int32_t span_cos_q30(int64_t dot_q60, int64_t len2_q60) noexcept {
   return cos_at(dot_q60, cos_scale(len2_q60));
@@ -620,10 +561,11 @@ int32_t depth_at(const ActiveTriangle& a, int32_t x) noexcept {
   edge_values(a, x, e);
   int64_t num = 0, den = 0;
   for (int k = 0; k < 3; ++k) {
-    num += e[k] * a.z[k];
+    num += smul64x32(e[k], a.z[k]);
     den += e[k];
   }
-  return den > 0 ? saturate<int32_t>(num / den) : 0;
+  // den = area2 (< 2^32 for any triangle a target holds): a 64 / 32 division, exact.
+  return den > 0 ? saturate<int32_t>(div64_den32(num, den)) : 0;
 }
 
 int32_t depth_step(const ActiveTriangle& a) noexcept {
@@ -634,7 +576,7 @@ int32_t depth_step(const ActiveTriangle& a) noexcept {
   const int64_t area = e[0] + e[1] + e[2];  // sum of the edge functions: area2 everywhere
   int64_t dz = 0;
   for (int k = 0; k < 3; ++k) dz += smul32_wide(de[k], static_cast<int32_t>(a.z[k]));  // z < 2^28
-  return area > 0 ? saturate<int32_t>(div_round64(dz, area)) : 0;
+  return area > 0 ? saturate<int32_t>(div_round64_den32(dz, area)) : 0;
 }
 
 void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, int32_t x1,

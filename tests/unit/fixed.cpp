@@ -225,5 +225,21 @@ TEST_CASE("udiv64_32 (portable and native) and div_round64_den32 equal the 64-bi
     const int64_t num = static_cast<int64_t>(rng() >> (1 + rng() % 40)) * (i % 2 == 0 ? 1 : -1);
     REQUIRE(fixel::div_round64_den32(num, d, true) == fixel::div_round64(num, d));
     REQUIRE(fixel::div_round64_den32(num, d) == fixel::div_round64(num, d));
+    REQUIRE(fixel::div64_den32(num, d, true) == num / static_cast<int64_t>(d));
+    REQUIRE(fixel::div64_den32(num, d) == num / static_cast<int64_t>(d));
+  }
+  CHECK(fixel::div64_den32(INT64_MIN, 0xFFFFFFFF, true) == INT64_MIN / 0xFFFFFFFF);
+  CHECK(fixel::div64_den32(-7, 2, true) == -3);  // truncation toward zero, as C++'s /
+}
+
+TEST_CASE("the portable 64x32 product equals the native one wherever that fits int64") {
+  std::mt19937_64 rng(6432);
+  for (int i = 0; i < 300000; ++i) {
+    const int bbits = 1 + static_cast<int>(rng() % 32);
+    const uint32_t b = static_cast<uint32_t>(rng() >> (64 - bbits));
+    // |a| < 2^(62 - bbits): the product fits int64.
+    const int64_t a = static_cast<int64_t>(rng() >> (2 + bbits + rng() % 20)) * (i % 2 == 0 ? 1 : -1);
+    REQUIRE(fixel::smul64x32_portable(a, b) == a * static_cast<int64_t>(b));
+    REQUIRE(fixel::smul64x32(a, b) == a * static_cast<int64_t>(b));
   }
 }

@@ -89,3 +89,14 @@ TEST_CASE("cos_q30 from an unnormalised dot and squared length") {
   WARN("cos_q30 max abs error: " << worst);
   CHECK(worst <= 1e-7);
 }
+
+TEST_CASE("the one rsqrt table: every knot is the nearest integer to 2^15 sqrt(256 / (j + 64))") {
+  // rsqrt_mant's seed (every second knot) and rsqrt_mant_q29's interpolation read it.
+  uint32_t wrong = 0;
+  for (uint32_t j = 1; j < 193; ++j) {
+    const double want = std::ldexp(std::sqrt(256.0 / (j + 64)), 15);
+    if (std::fabs(detail::kRsqrtKnots.v[j] - want) > 0.5) ++wrong;
+  }
+  CHECK(wrong == 0);
+  CHECK(detail::kRsqrtKnots.v[0] == 65535);  // 2.0 does not fit: the largest Q1.15 value
+}

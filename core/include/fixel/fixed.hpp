@@ -26,7 +26,7 @@ namespace fixel {
 // ---- bits and magnitudes -------------------------------------------------------------------
 
 // Bits needed for v (0 for 0), and |v| as unsigned (also for INT64_MIN).
-constexpr int bit_length64(uint64_t v) noexcept { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
+constexpr int bit_length64(uint64_t v) noexcept { return 64 - clz64(v); }
 constexpr uint64_t magnitude64(int64_t v) noexcept {
   return v < 0 ? 0u - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
 }
@@ -238,7 +238,7 @@ constexpr int64_t div_round64(int64_t num, int64_t den) noexcept {
 // costs ~100-200 instructions; this is two UDIVs on M3). tests/unit/fixed.cpp checks it.
 constexpr uint32_t udiv64_32_portable(uint64_t n, uint32_t d, uint32_t* rem = nullptr) noexcept {
   const uint32_t u1 = static_cast<uint32_t>(n >> 32), u0 = static_cast<uint32_t>(n);
-  const int s = __builtin_clz(d);
+  const int s = clz32_nonzero(d);  // d != 0
   const uint32_t v = d << s;
   const uint32_t vn1 = v >> 16, vn0 = v & 0xFFFFu;
   const uint32_t un32 = s == 0 ? u1 : (u1 << s) | (u0 >> (32 - s));
@@ -283,6 +283,29 @@ constexpr int64_t div_round64_den32(int64_t num, int64_t den, bool portable = !F
   if (num == INT64_MIN || (mag >> 32) >= static_cast<uint64_t>(den)) return div_round64(num, den);
   const int64_t q = udiv64_32_portable(mag, static_cast<uint32_t>(den));
   return num < 0 ? -q : q;
+}
+
+// num / den truncated toward zero (C++'s /) for 0 < den < 2^32, likewise through
+// udiv64_32_portable when the quotient fits 32 bits: the same result as num / den.
+constexpr int64_t div64_den32(int64_t num, int64_t den, bool portable = !FIXEL_NATIVE_DIV64) noexcept {
+  if (!portable || den <= 0 || den > 0xFFFFFFFF) return num / den;
+  const uint64_t mag = magnitude64(num);
+  if ((mag >> 32) >= static_cast<uint64_t>(den)) return num / den;
+  const uint64_t q = udiv64_32_portable(mag, static_cast<uint32_t>(den));
+  return num < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+}
+
+// a * b for a 64-bit a and an unsigned 32-bit b whose product fits int64: one native
+// product, or on cores without a long multiply (Cortex-M0) a 32x32->64 product of the low
+// word and a 32-bit one of the high word, summed modulo 2^64 (the same value, no __aeabi_lmul).
+constexpr int64_t smul64x32_portable(int64_t a, uint32_t b) noexcept {
+  const uint64_t u = static_cast<uint64_t>(a);
+  const uint64_t lo = umul32_wide_portable(static_cast<uint32_t>(u), b);
+  const uint32_t hi = static_cast<uint32_t>(u >> 32) * b;
+  return static_cast<int64_t>(lo + (static_cast<uint64_t>(hi) << 32));
+}
+constexpr int64_t smul64x32(int64_t a, uint32_t b) noexcept {
+  return kNoLongMultiply ? smul64x32_portable(a, b) : a * static_cast<int64_t>(b);
 }
 
 // ---- the Q-format type -----------------------------------------------------------------------

@@ -1,20 +1,22 @@
 // fixel/rsqrt.hpp: reciprocal square root, reciprocal and vector normalisation.
 //
-// Owns: the 96-entry rsqrt seed table, the Newton iteration, ScaleFactor (a mantissa/exponent
-// pair: value = mant * 2^-(30 + exp)), rsqrt_q / recip_q of any unsigned fixed-point input,
-// mul_scale (value times a ScaleFactor into any output format), cos_q30 (dot / sqrt(len2), the
-// renormalised cosine of the Phong span loop) and normalize.
+// Owns: the core's one rsqrt table (193 knots, kRsqrtKnots), the Newton iterations,
+// ScaleFactor (a mantissa/exponent pair: value = mant * 2^-(30 + exp)), rsqrt_q / recip_q of
+// any unsigned fixed-point input, mul_scale (value times a ScaleFactor into any output
+// format), cos_q30 (dot / sqrt(len2)), normalize, and rsqrt_mant_q29, the Phong span loop's
+// per-pixel rsqrt (one Newton step from a linear seed).
 //
-// Method: x is normalised by an even shift to u in [1/4, 1) (Q0.32); a 96-entry Q1.15 seed
-// indexed by the top 7 bits of u (interval width 1/128, the rsqrt at its midpoint; relative
-// seed error <= 7.8e-3) is refined by two Newton steps y <- y (3 - u y^2) / 2 in Q2.30:
-// error 7.8e-3 -> 1.5 e^2 = 9.2e-5 -> 1.3e-8, plus rounding (~3 ulp of Q2.30 = 2.8e-9).
-// Bound: relative error <= 2e-8 for every input (tests/unit/rsqrt.cpp and accuracy measure
-// it; the issue asks for 1e-6). recip_q = rsqrt_q squared: relative error <= 5e-8.
+// rsqrt_mant's method: x is normalised by an even shift to u in [1/4, 1) (Q0.32); a Q1.15
+// seed indexed by the top 7 bits of u (interval width 1/128, the rsqrt at its midpoint: every
+// second knot; relative seed error <= 7.8e-3) is refined by two Newton steps
+// y <- y (3 - u y^2) / 2 in Q2.30: error 7.8e-3 -> 1.5 e^2 = 9.2e-5 -> 1.3e-8, plus rounding
+// (~3 ulp of Q2.30 = 2.8e-9). Bound: relative error <= 2e-8 for every input
+// (tests/unit/rsqrt.cpp and accuracy measure it; required: 1e-6). recip_q = rsqrt_q squared:
+// relative error <= 5e-8.
 //
 // Cost: 6 exact 32x32->64 products (on Cortex-M0 each is 4 MULS via umul32_wide_portable,
-// no __aeabi_lmul), one CLZ, one table load; cos_q30 adds one product and a 64-bit shift done
-// on 32-bit halves. No division anywhere.
+// no __aeabi_lmul), one CLZ (target.hpp), one table load; cos_q30 adds one product and a
+// 64-bit shift done on 32-bit halves. No division anywhere.
 // rsqrt of 0 returns mant = 0: every product with it is 0 (normalize of a zero vector is zero).
 #pragma once
 
@@ -45,27 +47,24 @@ constexpr uint64_t isqrt64(uint64_t v) noexcept {
   return r;
 }
 
-struct RsqrtSeed {
-  uint16_t v[96];
+// The one rsqrt table of the core, 193 knots at u = j / 256 for j = 64 .. 256 (Q1.15):
+// round(2^15 sqrt(256 / (j + 64))) = round(sqrt(2^38 / (j + 64))), from the square root of
+// four times that, truncated, then halved with rounding; the first, 2.0, stored as 65535.
+// rsqrt_mant's seed for u in [(i + 32)/128, (i + 33)/128) is the knot at that interval's
+// midpoint (2i + 65)/256, j = 2i + 1; rsqrt_mant_q29 interpolates between neighbours.
+struct RsqrtKnots {
+  uint16_t v[193];
 };
-// Entry i covers u in [(i + 32)/128, (i + 33)/128); value round(2^15 / sqrt(midpoint)),
-// with midpoint (2i + 65)/256, i.e. round(sqrt(2^38 / (2i + 65))).
-constexpr RsqrtSeed make_rsqrt_seed() noexcept {
-  RsqrtSeed s{};
-  for (uint32_t i = 0; i < 96; ++i) {
-    const uint64_t q = (uint64_t{1} << 40) / (2 * i + 65);  // 4 * 2^38 / (2i+65)
-    const uint64_t r = isqrt64(q);                          // 2 * sqrt(2^38/(2i+65)), truncated
-    s.v[i] = static_cast<uint16_t>((r + 1) / 2);            // rounded to nearest
+constexpr RsqrtKnots make_rsqrt_knots() noexcept {
+  RsqrtKnots t{};
+  for (uint32_t j = 0; j < 193; ++j) {
+    const uint64_t r = isqrt64((uint64_t{1} << 40) / (j + 64));
+    const uint64_t k = (r + 1) / 2;
+    t.v[j] = static_cast<uint16_t>(k > 65535 ? 65535 : k);
   }
-  return s;
+  return t;
 }
-inline constexpr RsqrtSeed kRsqrtSeed = make_rsqrt_seed();
-
-constexpr int clz32(uint32_t x) noexcept { return x == 0 ? 32 : __builtin_clz(x); }
-constexpr int clz64(uint64_t x) noexcept {
-  const uint32_t hi = static_cast<uint32_t>(x >> 32);
-  return hi != 0 ? clz32(hi) : 32 + clz32(static_cast<uint32_t>(x));
-}
+inline constexpr RsqrtKnots kRsqrtKnots = make_rsqrt_knots();
 
 // round(a * b / 2^s) for unsigned 32-bit a, b, s in [1, 63].
 constexpr uint64_t umul_shift_round(uint32_t a, uint32_t b, int s) noexcept {
@@ -76,7 +75,7 @@ constexpr uint64_t umul_shift_round(uint32_t a, uint32_t b, int s) noexcept {
 
 // 2^30 / sqrt(u / 2^32) for u in [2^30, 2^32): a Q2.30 value in [2^30, 2^31].
 constexpr uint32_t rsqrt_mant(uint32_t u) noexcept {
-  uint32_t y = static_cast<uint32_t>(detail::kRsqrtSeed.v[(u >> 25) - 32]) << 15;
+  uint32_t y = static_cast<uint32_t>(detail::kRsqrtKnots.v[2 * ((u >> 25) - 32) + 1]) << 15;
   for (int step = 0; step < 2; ++step) {
     // t = u y (Q0.32 * Q2.30 -> Q2.30, about sqrt(u) <= 1), w = t y (about 1.0 in Q2.30).
     const uint32_t t = static_cast<uint32_t>(detail::umul_shift_round(u, y, 32));
@@ -85,6 +84,37 @@ constexpr uint32_t rsqrt_mant(uint32_t u) noexcept {
     y = static_cast<uint32_t>(detail::umul_shift_round(y, z, 31));          // y z / 2
   }
   return y > (1u << 31) ? (1u << 31) : y;
+}
+
+// umul32_wide with Cortex-M0's body inlined also at -Os (a call per product otherwise), for
+// the per-pixel rsqrt only: making umul32_wide itself always_inline measured no faster on the
+// M0, 580 bytes larger there, and slower on the M3.
+__attribute__((always_inline)) inline uint64_t umul_wide_inl(uint32_t a, uint32_t b) noexcept {
+  return kNoLongMultiply ? umul32_wide_portable(a, b) : umul32_wide(a, b);
+}
+
+// 2^29 / sqrt(u / 2^32) for u in [2^30, 2^32): Q1.29 in [2^29, 2^30], so that it multiplies
+// signed values without a clamp (the Phong span loop's per-pixel rsqrt). Seed (Q2.30): linear
+// between the knots, within 2.3e-5 of the rsqrt (h^2 / 8 max |f'' / f| = 2^-19 * 12 at
+// u = 1/4, plus the knot rounding); then one Newton step y <- y (3 - u y^2) / 2 (error
+// -1.5 e^2 = 8e-10) with the products rounded. Measured over every u: relative error in
+// [-1.9e-9, 1.4e-9] (tests/unit/raster_span.cpp checks random inputs against 2.5e-9).
+// Four multiplies (one 32-bit, three 32x32->64).
+// Forced inline only on 64-bit hosts: measured on S1 Phong, x86-64 -2.9 instructions a pixel,
+// but Cortex-M3 +0.6 and Cortex-M0 -Os +8.7 (its span loop then spills).
+#if FIXEL_64BIT
+#define FIXEL_RSQRT_SPAN_INLINE __attribute__((always_inline))
+#else
+#define FIXEL_RSQRT_SPAN_INLINE
+#endif
+FIXEL_RSQRT_SPAN_INLINE inline uint32_t rsqrt_mant_q29(uint32_t u) noexcept {
+  const uint32_t j = (u >> 24) - 64, f = (u >> 8) & 0xFFFFu;
+  const uint32_t a = detail::kRsqrtKnots.v[j], b = detail::kRsqrtKnots.v[j + 1];
+  const uint32_t y = (a << 15) - (((a - b) * f) >> 1);  // a - b <= 2^9: the product < 2^25
+  const uint32_t t = static_cast<uint32_t>((umul_wide_inl(u, y) + (uint64_t{1} << 31)) >> 32);
+  const uint32_t w = static_cast<uint32_t>((umul_wide_inl(t, y) + (uint64_t{1} << 29)) >> 30);
+  const uint32_t z = (3u << 30) - w;  // 3 - u y^2, Q2.30
+  return static_cast<uint32_t>((umul_wide_inl(y, z) + (uint64_t{1} << 31)) >> 32);  // y z / 2
 }
 
 // 1/sqrt(x) for x = x_raw * 2^-frac (frac in [0, 62], x_raw < 2^63).
@@ -99,7 +129,7 @@ constexpr ScaleFactor rsqrt_q(uint64_t x_raw, int frac) noexcept {
       frac += 1;
     }
   }
-  const int k = detail::clz64(x_raw) & ~1;            // even shift: w in [2^62, 2^64)
+  const int k = clz64(x_raw) & ~1;            // even shift: w in [2^62, 2^64)
   const uint64_t w = shl64(x_raw, k);
   const uint32_t u = static_cast<uint32_t>(w >> 32);  // truncation: relative error < 2^-30
   // x = u * 2^(32 - k - frac); 1/sqrt(u * 2^-32) = mant * 2^-30.
@@ -141,7 +171,7 @@ constexpr int32_t cos_q30(int32_t dot_raw, int dot_frac, uint32_t len2_raw, int 
 constexpr int32_t cos_q30(int64_t dot_raw, int dot_frac, uint64_t len2_raw, int len2_frac) noexcept {
   // Bring a 64-bit dot into 32 bits first (keeps >= 30 significant bits).
   const uint64_t mag = static_cast<uint64_t>(dot_raw < 0 ? -dot_raw : dot_raw);
-  const int bits = 64 - detail::clz64(mag);
+  const int bits = 64 - clz64(mag);
   const int sh = bits > 31 ? bits - 31 : 0;
   const int64_t d = dot_raw < 0 ? -static_cast<int64_t>(shr64(mag, sh)) : static_cast<int64_t>(shr64(mag, sh));
   return mul_scale(static_cast<int32_t>(d), dot_frac - sh, rsqrt_q(len2_raw, len2_frac), 30);
@@ -167,7 +197,7 @@ constexpr R length(Vec3<T> v) noexcept {
   if (l2 <= 0) return R::zero();
   const ScaleFactor r = rsqrt_q(static_cast<uint64_t>(l2), 2 * T::frac_bits);
   // len = l2 * rsqrt(l2); l2 may exceed 32 bits: drop low bits first (>= 30 significant kept).
-  const int bits = 64 - detail::clz64(static_cast<uint64_t>(l2));
+  const int bits = 64 - clz64(static_cast<uint64_t>(l2));
   const int sh = bits > 31 ? bits - 31 : 0;
   const int64_t a = static_cast<int64_t>(shr64(static_cast<uint64_t>(l2), sh));
   using RS = typename R::storage_type;

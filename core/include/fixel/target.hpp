@@ -1,7 +1,11 @@
 // What the target core can do in one instruction, for the exact arithmetic helpers that
 // pick a cheaper method per target (fixed.hpp, recip.hpp, the span loop). Every method gives
 // the same integers, so images stay bit-identical between host and MCU; only the cost differs.
+// Owns the feature macros below and the bit-count intrinsics every part of the core uses
+// (clz32, clz64, even_clz32): nothing else in core/ calls __builtin_clz.
 #pragma once
+
+#include <stdint.h>
 
 // ARMv6-M (Cortex-M0/M0+) and ARMv8-M baseline: MULS is 32x32->32 (a 64-bit product is an
 // __aeabi_lmul call), there is no CLZ (__builtin_clz is a call), and a 64-bit shift by a
@@ -40,3 +44,66 @@
 #else
 #define FIXEL_64BIT 0
 #endif
+
+namespace fixel {
+
+// Leading zeros of a non-zero x by a shift search: the value of the CLZ instruction,
+// inline, for cores without one (FIXEL_NO_CLZ; there __builtin_clz is a __clzsi2 call). Three
+// halving steps leave x >= 2^28; the top four bits finish it from a table (kEven: rounded down
+// to even, one compare instead). Always defined, so that the host tests compare it with the
+// instruction.
+struct NibbleClz {
+  uint8_t v[16];  // leading zeros of a 4-bit value (4 for 0, never read)
+};
+inline constexpr NibbleClz kNibbleClz = {{4, 3, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0}};
+template <bool kEven>
+__attribute__((always_inline)) constexpr int clz_search(uint32_t x) noexcept {
+  int n = 0;
+  if (x < (1u << 16)) {
+    x <<= 16;
+    n += 16;
+  }
+  if (x < (1u << 24)) {
+    x <<= 8;
+    n += 8;
+  }
+  if (x < (1u << 28)) {
+    x <<= 4;
+    n += 4;
+  }
+  if (kEven) return x < (1u << 30) ? n + 2 : n;
+  return n + kNibbleClz.v[x >> 28];
+}
+__attribute__((always_inline)) constexpr int clz32_search(uint32_t x) noexcept { return clz_search<false>(x); }
+__attribute__((always_inline)) constexpr int even_clz32_search(uint32_t v) noexcept { return clz_search<true>(v); }
+
+// Leading zeros of a non-zero x: the instruction, or the search where there is none.
+__attribute__((always_inline)) constexpr int clz32_nonzero(uint32_t x) noexcept {
+#if FIXEL_NO_CLZ
+  return clz32_search(x);
+#else
+  return __builtin_clz(x);
+#endif
+}
+// clz(v) & ~1 for v != 0: the even shift that puts v in [2^30, 2^32) (a square root's
+// normalisation).
+__attribute__((always_inline)) constexpr int even_clz32(uint32_t v) noexcept {
+#if FIXEL_NO_CLZ
+  return even_clz32_search(v);
+#else
+  return __builtin_clz(v) & ~1;
+#endif
+}
+
+// Leading zeros: 32 for 0, and 64 for 0.
+constexpr int clz32(uint32_t x) noexcept { return x == 0 ? 32 : clz32_nonzero(x); }
+constexpr int clz64(uint64_t x) noexcept {
+#if FIXEL_64BIT
+  return x == 0 ? 64 : __builtin_clzll(x);
+#else
+  const uint32_t hi = static_cast<uint32_t>(x >> 32);
+  return hi != 0 ? clz32_nonzero(hi) : 32 + clz32(static_cast<uint32_t>(x));
+#endif
+}
+
+}  // namespace fixel
