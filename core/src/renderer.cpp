@@ -345,18 +345,21 @@ void collect_band(Frame& f, int32_t y0, uint32_t skip) {
   uint16_t* row = f.row_end;  // per row: count, then (after placing) one past its last entry
   for (int32_t y = y0; y < h; ++y) row[y] = 0;
   const uint32_t cap = f.max_pending;
-  // The first collection keeps what its counting scan finds (in order, with first rows):
-  // the active list is still empty, so its memory holds the first rows and the sorted copy,
-  // and when everything fits no second scan is needed.
+  // The first collection keeps what its counting scan finds (in order, with first rows), so
+  // that when everything fits no second scan is needed: the indices in the pending list, the
+  // first rows and the sorted copy in the active list's memory (still empty) when it holds
+  // them, else in the pending list's upper two thirds (then up to a third of the list is kept;
+  // a 36,480-triangle sphere keeps its 9,700 survivors and skips a scan of 36,480).
   const bool first = y0 == 0 && skip == 0;
-  uint16_t* scratch = first && size_t{4} * cap <= sizeof(ActiveTriangle) * static_cast<size_t>(f.max_act)
-                          ? reinterpret_cast<uint16_t*>(f.act)
-                          : nullptr;
+  const bool in_act = size_t{4} * cap <= sizeof(ActiveTriangle) * static_cast<size_t>(f.max_act);
+  const uint32_t keep_cap = !first ? 0 : (in_act ? cap : cap / 3);
+  uint16_t* scratch = keep_cap == 0 ? nullptr
+                                    : (in_act ? reinterpret_cast<uint16_t*>(f.act) : f.pending + keep_cap);
   uint32_t kept = 0;
   scan_triangles(f, first, [&](uint32_t g, int32_t fr) {
     if (fr < y0) return;
     ++row[fr];
-    if (scratch != nullptr && kept < cap) {
+    if (scratch != nullptr && kept < keep_cap) {
       f.pending[kept] = static_cast<uint16_t>(g);
       scratch[kept++] = static_cast<uint16_t>(fr);
     }
@@ -380,13 +383,13 @@ void collect_band(Frame& f, int32_t y0, uint32_t skip) {
   const uint32_t limit = at;
   f.band_begin = y0;
   f.band_end = y1;
-  const bool all_kept = scratch != nullptr && y1 == h && f.row_more == 0;
+  const bool all_kept = scratch != nullptr && y1 == h && f.row_more == 0 && kept == limit;
   if (all_kept) {  // a stable counting sort of what the counting scan kept
-    uint16_t* sorted = scratch + cap;
+    uint16_t* sorted = scratch + keep_cap;
     for (uint32_t i = 0; i < kept; ++i) sorted[row[scratch[i]]++] = f.pending[i];
     for (uint32_t i = 0; i < kept; ++i) f.pending[i] = sorted[i];
   }
-  if (scratch != nullptr)
+  if (scratch != nullptr && in_act)
     for (int i = 0; i < f.max_act; ++i) f.act[i].shading = kFreeSlot;  // the slots again
   if (all_kept) return;
   uint32_t seen = 0;  // triangles of row y0 met so far
