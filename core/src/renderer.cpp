@@ -132,8 +132,12 @@ __attribute__((always_inline)) inline void set_bounds(Frame& f, uint8_t slot) no
 
 // The vertex shading cache's slot for global vertex gv (null without a cache, or for an index
 // the 16-bit tag cannot name), and whether it holds that vertex.
+// Direct-mapped on gv ^ (gv >> 6): consecutive vertices still take distinct slots (within each
+// aligned run of 64), and a UV sphere whose rings are 64 j + 1 vertices apart no longer has a
+// quad's two rings collide (192 segments: two of a quad's vertices shared a slot, and 1.96 of
+// every drawn triangle's 3 vertices missed; 1.13 with the fold).
 inline ShadeSlot* shade_slot(const Frame& f, uint32_t gv) noexcept {
-  return f.shade != nullptr && gv < 0xFFFFu ? &f.shade[gv & f.shade_mask] : nullptr;
+  return f.shade != nullptr && gv < 0xFFFFu ? &f.shade[(gv ^ (gv >> 6)) & f.shade_mask] : nullptr;
 }
 inline uint16_t shade_tag(uint32_t gv) noexcept { return static_cast<uint16_t>(gv + 1u); }
 
@@ -167,10 +171,9 @@ bool box_on_screen(const Viewport& vp, const ScreenVertex v[3], int32_t* y0) noe
 
 // An eye coordinate at the int32 limit: beyond the safe range (|eye| < 2^15, geometry.hpp).
 bool saturated(const Vec3<Q16_16>& e) noexcept {
-  const int32_t raws[3] = {e.x.raw, e.y.raw, e.z.raw};
-  for (const int32_t raw : raws)
-    if (raw == INT32_MAX || raw == INT32_MIN) return true;
-  return false;
+  // raw + 2^31 + 1 (mod 2^32) is 0 for INT32_MAX, 1 for INT32_MIN and above 1 otherwise.
+  auto at_limit = [](int32_t raw) { return static_cast<uint32_t>(raw) + 0x80000001u <= 1u; };
+  return at_limit(e.x.raw) | at_limit(e.y.raw) | at_limit(e.z.raw);
 }
 
 // Transforms and projects the three vertices of a source triangle, then makes its pieces.
@@ -719,12 +722,38 @@ __attribute__((always_inline)) inline void insert_by_start(Frame& f, int m, uint
 // the whole list each row, S1 Gouraud spent 8 instructions a covered pixel here.) The order
 // among equal starts does not matter: such spans overlap, and a cluster's winners depend
 // on depth and submission order only.
+// Many new entries at once (a fine mesh activates dozens a row into a list of a hundred or
+// more): they are sorted among themselves in the depth line's memory (unused until the row's
+// clusters), then merged into the sorted part from the back, old entries first on equal starts:
+// the same order as inserting them one by one, without moving the list once per entry (on the
+// 36,480-triangle sphere those moves were 2.7 M instructions a frame).
 void sort_row(Frame& f) noexcept {
-  for (int i = f.n_sorted; i < f.n_act; ++i) {
-    const uint8_t s = f.xorder[i];
-    insert_by_start(f, i, s, f.bounds[s].lo);
+  const int m = f.n_sorted, n = f.n_act, k = n - m;
+  constexpr int kFewNew = 4;
+  if (k < kFewNew || static_cast<size_t>(k) > sizeof(int32_t) * static_cast<size_t>(f.vp.width)) {
+    for (int i = m; i < n; ++i) {
+      const uint8_t s = f.xorder[i];
+      insert_by_start(f, i, s, f.bounds[s].lo);
+    }
+  } else {
+    uint8_t* t = reinterpret_cast<uint8_t*>(f.depth);
+    for (int i = 0; i < k; ++i) {  // stable insertion sort of the new entries by start
+      const uint8_t s = f.xorder[m + i];
+      const uint16_t lo = f.bounds[s].lo;
+      int j = i;
+      for (; j > 0 && f.bounds[t[j - 1]].lo > lo; --j) t[j] = t[j - 1];
+      t[j] = s;
+    }
+    int a = m - 1, b = k - 1, out = n - 1;
+    while (b >= 0) {
+      if (a >= 0 && f.bounds[f.xorder[a]].lo > f.bounds[t[b]].lo) {
+        f.xorder[out--] = f.xorder[a--];
+      } else {
+        f.xorder[out--] = t[b--];
+      }
+    }
   }
-  f.n_sorted = f.n_act;
+  f.n_sorted = n;
 }
 
 struct RowShader {
