@@ -661,14 +661,15 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
       const int32_t* b = p.bary_q30[k];
       const int j = source_vertex(p, k);  // the source vertex, when identity
       if (so.shading == Shading::gouraud) {
-        for (int c = 0; c < 3; ++c) {
-          int64_t v = src_color[j][c];
-          if (!identity) {
+        if (identity) {  // the source colour (UQ1.15, non-negative): only the upper clamp
+          for (int c = 0; c < 3; ++c) attr[k][c] = src_color[j][c] > 32768 ? 32768 : src_color[j][c];
+        } else {
+          for (int c = 0; c < 3; ++c) {
             int64_t sum = 0;
             for (int i = 0; i < 3; ++i) sum += int64_t{b[i]} * src_color[i][c];
-            v = shift_right_round64(sum, 30);
+            const int64_t v = shift_right_round64(sum, 30);
+            attr[k][c] = static_cast<int32_t>(v < 0 ? 0 : (v > 32768 ? 32768 : v));
           }
-          attr[k][c] = static_cast<int32_t>(v < 0 ? 0 : (v > 32768 ? 32768 : v));
         }
         attr[k][3] = 32768;  // the denominator's 1.0
       } else if (so.shading == Shading::phong) {
