@@ -155,13 +155,16 @@ bool indices_ok(const Mesh& m, const MeshTriangle& t) noexcept {
 
 // Does a triangle's bounding box (Q.4) contain a pixel centre on screen, in some column and
 // row? *y0 is its first row (not clamped).
-bool box_on_screen(const Viewport& vp, const ScreenVertex v[3], int32_t* y0) noexcept {
-  int32_t xlo = v[0].x_q4, xhi = xlo, ylo = v[0].y_q4, yhi = ylo;
+// V: ScreenVertex or CachedVertex (the scan reads the cache in place, building nothing).
+template <class V>
+bool box_on_screen(const Viewport& vp, const V& v0, const V& v1, const V& v2, int32_t* y0) noexcept {
+  const V* v[3] = {&v0, &v1, &v2};
+  int32_t xlo = v0.x_q4, xhi = xlo, ylo = v0.y_q4, yhi = ylo;
   for (int k = 1; k < 3; ++k) {
-    xlo = v[k].x_q4 < xlo ? v[k].x_q4 : xlo;
-    xhi = v[k].x_q4 > xhi ? v[k].x_q4 : xhi;
-    ylo = v[k].y_q4 < ylo ? v[k].y_q4 : ylo;
-    yhi = v[k].y_q4 > yhi ? v[k].y_q4 : yhi;
+    xlo = v[k]->x_q4 < xlo ? v[k]->x_q4 : xlo;
+    xhi = v[k]->x_q4 > xhi ? v[k]->x_q4 : xhi;
+    ylo = v[k]->y_q4 < ylo ? v[k]->y_q4 : ylo;
+    yhi = v[k]->y_q4 > yhi ? v[k]->y_q4 : yhi;
   }
   int32_t c0 = 0, c1 = 0, y1 = 0;
   centres_in(xlo, xhi, &c0, &c1);
@@ -201,7 +204,7 @@ bool pieces_on_screen(const Viewport& vp, const TrianglePiece* p, int n, int32_t
   int32_t best = INT32_MAX;
   for (int i = 0; i < n; ++i) {
     int32_t y0 = 0;
-    if (!box_on_screen(vp, p[i].s.v, &y0)) continue;
+    if (!box_on_screen(vp, p[i].s.v[0], p[i].s.v[1], p[i].s.v[2], &y0)) continue;
     any = true;
     if (y0 < best) best = y0;
   }
@@ -301,8 +304,9 @@ __attribute__((always_inline)) inline bool first_row_of(Frame& f, const ObjectSc
   if (c0.x_q4 == kNeedsClip || c1.x_q4 == kNeedsClip || c2.x_q4 == kNeedsClip)
     return first_row_slow(f, os, tri, st, first_row);
   // Same integers make_pieces would see: the cache holds the snapped projections.
-  const ScreenVertex sv[3] = {{c0.x_q4, c0.y_q4, 0}, {c1.x_q4, c1.y_q4, 0}, {c2.x_q4, c2.y_q4, 0}};
-  const int64_t area = signed_area2(sv[0], sv[1], sv[2]);
+  // signed_area2 of the cached vertices.
+  const int64_t area = smul32_wide_small(c1.x_q4 - c0.x_q4, c2.y_q4 - c0.y_q4) -
+                       smul32_wide_small(c2.x_q4 - c0.x_q4, c1.y_q4 - c0.y_q4);
   if (area == 0) {
     ++st.degenerate;
     ++st.triangles_culled;
@@ -313,7 +317,7 @@ __attribute__((always_inline)) inline bool first_row_of(Frame& f, const ObjectSc
     return false;
   }
   // pieces_on_screen for one unclipped triangle, without building a piece.
-  if (!box_on_screen(f.vp, sv, first_row)) {
+  if (!box_on_screen(f.vp, c0, c1, c2, first_row)) {
     ++st.triangles_culled;
     return false;
   }
