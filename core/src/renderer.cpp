@@ -133,8 +133,12 @@ __attribute__((always_inline)) inline void set_bounds(Frame& f, uint8_t slot) no
 
 // The vertex shading cache's slot for global vertex gv (null without a cache, or for an index
 // the 16-bit tag cannot name), and whether it holds that vertex.
+// Direct-mapped on gv ^ (gv >> 6): consecutive vertices still take distinct slots (within each
+// aligned run of 64), and a UV sphere whose rings are 64 j + 1 vertices apart no longer has a
+// quad's two rings collide (192 segments: two of a quad's vertices shared a slot, and 1.96 of
+// every drawn triangle's 3 vertices missed; 1.13 with the fold).
 inline ShadeSlot* shade_slot(const Frame& f, uint32_t gv) noexcept {
-  return f.shade != nullptr && gv < 0xFFFFu ? &f.shade[gv & f.shade_mask] : nullptr;
+  return f.shade != nullptr && gv < 0xFFFFu ? &f.shade[(gv ^ (gv >> 6)) & f.shade_mask] : nullptr;
 }
 inline uint16_t shade_tag(uint32_t gv) noexcept { return static_cast<uint16_t>(gv + 1u); }
 
@@ -152,13 +156,16 @@ bool indices_ok(const Mesh& m, const MeshTriangle& t) noexcept {
 
 // Does a triangle's bounding box (Q.4) contain a pixel centre on screen, in some column and
 // row? *y0 is its first row (not clamped).
-bool box_on_screen(const Viewport& vp, const ScreenVertex v[3], int32_t* y0) noexcept {
-  int32_t xlo = v[0].x_q4, xhi = xlo, ylo = v[0].y_q4, yhi = ylo;
+// V: ScreenVertex or CachedVertex (the scan reads the cache in place, building nothing).
+template <class V>
+bool box_on_screen(const Viewport& vp, const V& v0, const V& v1, const V& v2, int32_t* y0) noexcept {
+  const V* v[3] = {&v0, &v1, &v2};
+  int32_t xlo = v0.x_q4, xhi = xlo, ylo = v0.y_q4, yhi = ylo;
   for (int k = 1; k < 3; ++k) {
-    xlo = v[k].x_q4 < xlo ? v[k].x_q4 : xlo;
-    xhi = v[k].x_q4 > xhi ? v[k].x_q4 : xhi;
-    ylo = v[k].y_q4 < ylo ? v[k].y_q4 : ylo;
-    yhi = v[k].y_q4 > yhi ? v[k].y_q4 : yhi;
+    xlo = v[k]->x_q4 < xlo ? v[k]->x_q4 : xlo;
+    xhi = v[k]->x_q4 > xhi ? v[k]->x_q4 : xhi;
+    ylo = v[k]->y_q4 < ylo ? v[k]->y_q4 : ylo;
+    yhi = v[k]->y_q4 > yhi ? v[k]->y_q4 : yhi;
   }
   int32_t c0 = 0, c1 = 0, y1 = 0;
   centres_in(xlo, xhi, &c0, &c1);
@@ -168,10 +175,9 @@ bool box_on_screen(const Viewport& vp, const ScreenVertex v[3], int32_t* y0) noe
 
 // An eye coordinate at the int32 limit: beyond the safe range (|eye| < 2^15, geometry.hpp).
 bool saturated(const Vec3<Q16_16>& e) noexcept {
-  const int32_t raws[3] = {e.x.raw, e.y.raw, e.z.raw};
-  for (const int32_t raw : raws)
-    if (raw == INT32_MAX || raw == INT32_MIN) return true;
-  return false;
+  // raw + 2^31 + 1 (mod 2^32) is 0 for INT32_MAX, 1 for INT32_MIN and above 1 otherwise.
+  auto at_limit = [](int32_t raw) { return static_cast<uint32_t>(raw) + 0x80000001u <= 1u; };
+  return at_limit(e.x.raw) | at_limit(e.y.raw) | at_limit(e.z.raw);
 }
 
 // Transforms and projects the three vertices of a source triangle, then makes its pieces.
@@ -199,7 +205,7 @@ bool pieces_on_screen(const Viewport& vp, const TrianglePiece* p, int n, int32_t
   int32_t best = INT32_MAX;
   for (int i = 0; i < n; ++i) {
     int32_t y0 = 0;
-    if (!box_on_screen(vp, p[i].s.v, &y0)) continue;
+    if (!box_on_screen(vp, p[i].s.v[0], p[i].s.v[1], p[i].s.v[2], &y0)) continue;
     any = true;
     if (y0 < best) best = y0;
   }
@@ -299,8 +305,9 @@ __attribute__((always_inline)) inline bool first_row_of(Frame& f, const ObjectSc
   if (c0.x_q4 == kNeedsClip || c1.x_q4 == kNeedsClip || c2.x_q4 == kNeedsClip)
     return first_row_slow(f, os, tri, st, first_row);
   // Same integers make_pieces would see: the cache holds the snapped projections.
-  const ScreenVertex sv[3] = {{c0.x_q4, c0.y_q4, 0}, {c1.x_q4, c1.y_q4, 0}, {c2.x_q4, c2.y_q4, 0}};
-  const int64_t area = signed_area2(sv[0], sv[1], sv[2]);
+  // signed_area2 of the cached vertices.
+  const int64_t area = smul32_wide_small(c1.x_q4 - c0.x_q4, c2.y_q4 - c0.y_q4) -
+                       smul32_wide_small(c2.x_q4 - c0.x_q4, c1.y_q4 - c0.y_q4);
   if (area == 0) {
     ++st.degenerate;
     ++st.triangles_culled;
@@ -311,7 +318,7 @@ __attribute__((always_inline)) inline bool first_row_of(Frame& f, const ObjectSc
     return false;
   }
   // pieces_on_screen for one unclipped triangle, without building a piece.
-  if (!box_on_screen(f.vp, sv, first_row)) {
+  if (!box_on_screen(f.vp, c0, c1, c2, first_row)) {
     ++st.triangles_culled;
     return false;
   }
@@ -346,18 +353,21 @@ void collect_band(Frame& f, int32_t y0, uint32_t skip) {
   uint16_t* row = f.row_end;  // per row: count, then (after placing) one past its last entry
   for (int32_t y = y0; y < h; ++y) row[y] = 0;
   const uint32_t cap = f.max_pending;
-  // The first collection keeps what its counting scan finds (in order, with first rows):
-  // the active list is still empty, so its memory holds the first rows and the sorted copy,
-  // and when everything fits no second scan is needed.
+  // The first collection keeps what its counting scan finds (in order, with first rows), so
+  // that when everything fits no second scan is needed: the indices in the pending list, the
+  // first rows and the sorted copy in the active list's memory (still empty) when it holds
+  // them, else in the pending list's upper two thirds (then up to a third of the list is kept;
+  // a 36,480-triangle sphere keeps its 9,700 survivors and skips a scan of 36,480).
   const bool first = y0 == 0 && skip == 0;
-  uint16_t* scratch = first && size_t{4} * cap <= sizeof(ActiveTriangle) * static_cast<size_t>(f.max_act)
-                          ? reinterpret_cast<uint16_t*>(f.act)
-                          : nullptr;
+  const bool in_act = size_t{4} * cap <= sizeof(ActiveTriangle) * static_cast<size_t>(f.max_act);
+  const uint32_t keep_cap = !first ? 0 : (in_act ? cap : cap / 3);
+  uint16_t* scratch = keep_cap == 0 ? nullptr
+                                    : (in_act ? reinterpret_cast<uint16_t*>(f.act) : f.pending + keep_cap);
   uint32_t kept = 0;
   scan_triangles(f, first, [&](uint32_t g, int32_t fr) {
     if (fr < y0) return;
     ++row[fr];
-    if (scratch != nullptr && kept < cap) {
+    if (scratch != nullptr && kept < keep_cap) {
       f.pending[kept] = static_cast<uint16_t>(g);
       scratch[kept++] = static_cast<uint16_t>(fr);
     }
@@ -381,13 +391,13 @@ void collect_band(Frame& f, int32_t y0, uint32_t skip) {
   const uint32_t limit = at;
   f.band_begin = y0;
   f.band_end = y1;
-  const bool all_kept = scratch != nullptr && y1 == h && f.row_more == 0;
+  const bool all_kept = scratch != nullptr && y1 == h && f.row_more == 0 && kept == limit;
   if (all_kept) {  // a stable counting sort of what the counting scan kept
-    uint16_t* sorted = scratch + cap;
+    uint16_t* sorted = scratch + keep_cap;
     for (uint32_t i = 0; i < kept; ++i) sorted[row[scratch[i]]++] = f.pending[i];
     for (uint32_t i = 0; i < kept; ++i) f.pending[i] = sorted[i];
   }
-  if (scratch != nullptr)
+  if (scratch != nullptr && in_act)
     for (int i = 0; i < f.max_act; ++i) f.act[i].shading = kFreeSlot;  // the slots again
   if (all_kept) return;
   uint32_t seen = 0;  // triangles of row y0 met so far
@@ -656,14 +666,15 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
       const int32_t* b = p.bary_q30[k];
       const int j = source_vertex(p, k);  // the source vertex, when identity
       if (so.shading == Shading::gouraud) {
-        for (int c = 0; c < 3; ++c) {
-          int64_t v = src_color[j][c];
-          if (!identity) {
+        if (identity) {  // the source colour (UQ1.15, non-negative): only the upper clamp
+          for (int c = 0; c < 3; ++c) attr[k][c] = src_color[j][c] > 32768 ? 32768 : src_color[j][c];
+        } else {
+          for (int c = 0; c < 3; ++c) {
             int64_t sum = 0;
             for (int i = 0; i < 3; ++i) sum += int64_t{b[i]} * src_color[i][c];
-            v = shift_right_round64(sum, 30);
+            const int64_t v = shift_right_round64(sum, 30);
+            attr[k][c] = static_cast<int32_t>(v < 0 ? 0 : (v > 32768 ? 32768 : v));
           }
-          attr[k][c] = static_cast<int32_t>(v < 0 ? 0 : (v > 32768 ? 32768 : v));
         }
         attr[k][3] = 32768;  // the denominator's 1.0
       } else if (so.shading == Shading::phong) {
@@ -717,12 +728,38 @@ __attribute__((always_inline)) inline void insert_by_start(Frame& f, int m, uint
 // the whole list each row, S1 Gouraud spent 8 instructions a covered pixel here.) The order
 // among equal starts does not matter: such spans overlap, and a cluster's winners depend
 // on depth and submission order only.
+// Many new entries at once (a fine mesh activates dozens a row into a list of a hundred or
+// more): they are sorted among themselves in the depth line's memory (unused until the row's
+// clusters), then merged into the sorted part from the back, old entries first on equal starts:
+// the same order as inserting them one by one, without moving the list once per entry (on the
+// 36,480-triangle sphere those moves were 2.7 M instructions a frame).
 void sort_row(Frame& f) noexcept {
-  for (int i = f.n_sorted; i < f.n_act; ++i) {
-    const uint8_t s = f.xorder[i];
-    insert_by_start(f, i, s, f.bounds[s].lo);
+  const int m = f.n_sorted, n = f.n_act, k = n - m;
+  constexpr int kFewNew = 4;
+  if (k < kFewNew || static_cast<size_t>(k) > sizeof(int32_t) * static_cast<size_t>(f.vp.width)) {
+    for (int i = m; i < n; ++i) {
+      const uint8_t s = f.xorder[i];
+      insert_by_start(f, i, s, f.bounds[s].lo);
+    }
+  } else {
+    uint8_t* t = reinterpret_cast<uint8_t*>(f.depth);
+    for (int i = 0; i < k; ++i) {  // stable insertion sort of the new entries by start
+      const uint8_t s = f.xorder[m + i];
+      const uint16_t lo = f.bounds[s].lo;
+      int j = i;
+      for (; j > 0 && f.bounds[t[j - 1]].lo > lo; --j) t[j] = t[j - 1];
+      t[j] = s;
+    }
+    int a = m - 1, b = k - 1, out = n - 1;
+    while (b >= 0) {
+      if (a >= 0 && f.bounds[f.xorder[a]].lo > f.bounds[t[b]].lo) {
+        f.xorder[out--] = f.xorder[a--];
+      } else {
+        f.xorder[out--] = t[b--];
+      }
+    }
   }
-  f.n_sorted = f.n_act;
+  f.n_sorted = n;
 }
 
 struct RowShader {
