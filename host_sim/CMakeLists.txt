@@ -46,3 +46,10 @@ target_link_libraries(fixel-sim PRIVATE fixel_sim_cli)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt AND FIXEL_WITH_BENCH)
   add_subdirectory(bench)
 endif()
+
+# bake/: fixel-bake, OBJ meshes -> a C++ header of const core data (docs/bake.md).
+add_executable(fixel-bake bake/main.cpp)
+target_compile_options(fixel-bake PRIVATE ${FIXEL_HOST_FLAGS})
+target_link_libraries(fixel-bake PRIVATE fixel::fixel_host CLI11::CLI11)
+include(GNUInstallDirs)
+install(TARGETS fixel-bake RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -26,7 +26,7 @@ set_source_files_properties(support/catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HE
 
 get_property(FIXEL_BOARD_LIBS GLOBAL PROPERTY FIXEL_BOARD_LIBS)
 
-foreach(label unit accuracy image driver qemu fuzz packaging rp2040)
+foreach(label unit accuracy image driver qemu fuzz packaging rp2040 bake)
   set(dir ${CMAKE_CURRENT_SOURCE_DIR}/${label})
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${label})
@@ -93,3 +93,9 @@ add_test(NAME unit.layers
          COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} "-DHOST_LINKS=${_fixel_host_links}"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check-layers.cmake)
 set_tests_properties(unit.layers PROPERTIES LABELS unit)
+
+# fixel-bake is tested on the built program itself.
+if(TARGET test_unit_hostsim_bake AND TARGET fixel-bake)
+  add_dependencies(test_unit_hostsim_bake fixel-bake)
+  target_compile_definitions(test_unit_hostsim_bake PRIVATE FIXEL_BAKE_EXE="$<TARGET_FILE:fixel-bake>")
+endif()

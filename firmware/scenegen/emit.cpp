@@ -3,11 +3,9 @@
 
 #include <map>
 #include <sstream>
-#include <filesystem>
-#include <stdexcept>
 
+#include "src/header_emit.hpp"
 #include "src/limits_for.hpp"
-#include "src/output_files.hpp"
 
 namespace fixel::scenegen {
 namespace {
@@ -15,20 +13,12 @@ namespace {
 // The renderer limits the scene needs on its target (host::limits_for, measured on the
 // host), as a constexpr builder like the other structs.
 std::string limits(const host::CoreScene& cs) {
-  const RendererLimits l = host::limits_for(cs);
-  std::ostringstream o;
-  o << "// The renderer limits this scene needs on its target (fixel-scenegen, host_sim's limits_for):\n"
-    << "// exact for the sizes and counts, measured for max_active (the frame's active_peak) and\n"
-    << "// max_pending (every triangle in one pass). An app short of RAM may lower max_pending (more\n"
-    << "// passes) or max_active (crowded rows in groups); the frame stays the same.\n"
-    << "constexpr fixel::RendererLimits make_limits() {\n  fixel::RendererLimits l{};\n"
-    << "  l.max_width = " << l.max_width << ";\n  l.max_height = " << l.max_height << ";\n"
-    << "  l.max_band_lines = " << l.max_band_lines << ";\n  l.max_bytes_per_pixel = " << unsigned{l.max_bytes_per_pixel}
-    << ";\n  l.max_vertices = " << l.max_vertices << ";\n  l.max_triangles = " << l.max_triangles
-    << ";\n  l.max_active = " << l.max_active << ";\n  l.max_pending = " << l.max_pending
-    << ";\n  l.max_objects = " << l.max_objects << ";\n  return l;\n}\n"
-    << "inline constexpr fixel::RendererLimits kLimits = make_limits();\n";
-  return o.str();
+  return host::emit_limits(
+      host::limits_for(cs),
+      "The renderer limits this scene needs on its target (fixel-scenegen, host_sim's limits_for):\n"
+      "exact for the sizes and counts, measured for max_active (the frame's active_peak) and\n"
+      "max_pending (every triangle in one pass). An app short of RAM may lower max_pending (more\n"
+      "passes) or max_active (crowded rows in groups); the frame stays the same.");
 }
 
 std::string q16(Q16_16 v) { return "Q16(" + std::to_string(v.raw) + ")"; }
@@ -64,29 +54,6 @@ const char* shading(Shading s) {
   return "phong";
 }
 
-void emit_mesh(std::ostringstream& o, const Mesh& m, int k) {
-  o << "// mesh " << k << ": " << m.vertex_count << " vertices, " << m.triangle_count << " triangles\n";
-  o << "inline constexpr fixel::MeshPosition kPositions" << k << "[] = {\n";
-  for (uint32_t i = 0; i < m.vertex_count; ++i)
-    o << "  P(" << m.positions[i].x.raw << ", " << m.positions[i].y.raw << ", " << m.positions[i].z.raw << "),\n";
-  o << "};\n";
-  if (m.normals) {
-    o << "inline constexpr fixel::MeshNormal kNormals" << k << "[] = {\n";
-    for (uint32_t i = 0; i < m.vertex_count; ++i)
-      o << "  N(" << m.normals[i].x.raw << ", " << m.normals[i].y.raw << ", " << m.normals[i].z.raw << "),\n";
-    o << "};\n";
-  }
-  o << "inline constexpr fixel::MeshTriangle kTriangles" << k << "[] = {\n";
-  for (uint32_t i = 0; i < m.triangle_count; ++i)
-    o << "  {{" << m.triangles[i].v[0] << ", " << m.triangles[i].v[1] << ", " << m.triangles[i].v[2] << "}},\n";
-  o << "};\n";
-  o << "constexpr fixel::Mesh make_mesh" << k << "() {\n  fixel::Mesh m{};\n  m.positions = kPositions" << k << ";\n"
-    << "  m.normals = " << (m.normals ? "kNormals" + std::to_string(k) : std::string("nullptr")) << ";\n"
-    << "  m.triangles = kTriangles" << k << ";\n  m.vertex_count = " << m.vertex_count << ";\n"
-    << "  m.triangle_count = " << m.triangle_count << ";\n  return m;\n}\n"
-    << "inline constexpr fixel::Mesh kMesh" << k << " = make_mesh" << k << "();\n\n";
-}
-
 void emit_table(std::ostringstream& o, const SpecTable& t, int k) {
   o << "// x^n table, n = " << t.n_q16 / 65536.0 << " (fixel/spec_table.hpp, built by host_sim's scene conversion)\n";
   o << "constexpr fixel::SpecTable make_spec" << k << "() {\n  fixel::SpecTable t{};\n"
@@ -107,12 +74,7 @@ std::string emit_scene_header(const host::CoreScene& cs, const std::string& id, 
     << "// Constant core data (flash on an MCU), converted by host_sim exactly as fixel-sim renders it.\n"
     << "#pragma once\n#include <stdint.h>\n\n#include \"fixel/renderer.hpp\"\n#include \"fixel/scene.hpp\"\n\n"
     << "namespace fw::scenes::" << id << " {\n\n"
-    << "constexpr fixel::Q16_16 Q16(int32_t v) { return fixel::Q16_16::from_raw(v); }\n"
-    << "constexpr fixel::Q2_30 Q30(int32_t v) { return fixel::Q2_30::from_raw(v); }\n"
-    << "constexpr fixel::MeshPosition P(int16_t x, int16_t y, int16_t z) {\n"
-    << "  return {fixel::Q4_12::from_raw(x), fixel::Q4_12::from_raw(y), fixel::Q4_12::from_raw(z)};\n}\n"
-    << "constexpr fixel::MeshNormal N(int16_t x, int16_t y, int16_t z) {\n"
-    << "  return {fixel::Q1_15::from_raw(x), fixel::Q1_15::from_raw(y), fixel::Q1_15::from_raw(z)};\n}\n\n";
+    << host::emit_value_helpers();
 
   // Render target.
   const RenderTarget& t = cs.target;
@@ -130,7 +92,9 @@ std::string emit_scene_header(const host::CoreScene& cs, const std::string& id, 
     if (!mesh_k.count(ob.mesh->positions)) {
       const int k = static_cast<int>(mesh_k.size());
       mesh_k[ob.mesh->positions] = k;
-      emit_mesh(o, *ob.mesh, k);
+      o << host::emit_mesh(*ob.mesh, std::to_string(k),
+                           "mesh " + std::to_string(k) + ": " + std::to_string(ob.mesh->vertex_count) +
+                               " vertices, " + std::to_string(ob.mesh->triangle_count) + " triangles");
     }
     if (ob.material->spec && !table_k.count(ob.material->spec)) {
       const int k = static_cast<int>(table_k.size());
@@ -204,14 +168,6 @@ std::string emit_scene_header(const host::CoreScene& cs, const std::string& id, 
     << "  return m == fixel::Shading::flat ? kScene_flat : m == fixel::Shading::gouraud ? kScene_gouraud : kScene_phong;\n}\n";
   o << "\n}  // namespace fw::scenes::" << id << "\n";
   return o.str();
-}
-
-void write_generated(const std::string& out, const std::string& text) {
-  const std::string dir = std::filesystem::path(out).parent_path().string();
-  if (!dir.empty()) host::make_dirs(dir);
-  host::OutputFiles files;  // no half-written header is left behind
-  files.write_text(out, text);
-  files.commit();
 }
 
 }  // namespace fixel::scenegen

@@ -1,4 +1,5 @@
-// fixel-scenegen's writer: serialises host_sim's CoreScene (the host scene
+// fixel-scenegen's writer (the mesh arrays, value helpers and limits come from
+// host_sim/src/header_emit.hpp, which fixel-bake shares): serialises host_sim's CoreScene (the host scene
 // converted for the fixed-point core by host_sim/src/core_scene.cpp, exactly
 // as `fixel-sim render` renders it) into C++ source text of constant core
 // data: meshes, specular tables, materials, lights, camera, objects, the scene
@@ -16,8 +17,5 @@ namespace fixel::scenegen {
 
 // The whole header for scene `id` (a C++ identifier).
 std::string emit_scene_header(const host::CoreScene& cs, const std::string& id, const std::string& source_name);
-
-// Writes a generated header to `out` (creating its directory), all or nothing.
-void write_generated(const std::string& out, const std::string& text);
 
 }  // namespace fixel::scenegen

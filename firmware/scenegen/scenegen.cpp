@@ -16,6 +16,7 @@
 
 #include "emit.hpp"
 #include "src/core_scene.hpp"
+#include "src/header_emit.hpp"
 #include "src/renderers.hpp"
 
 int main(int argc, char** argv) {
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
       what += " at " + std::to_string(ls.scene.width) + "x" + std::to_string(ls.scene.height) +
               (format.empty() ? "" : " " + format);
     const auto cs = fixel::host::make_core_scene(ls, ls.scene.format);
-    fixel::scenegen::write_generated(out, fixel::scenegen::emit_scene_header(*cs, name, what));
+    fixel::host::write_generated(out, fixel::scenegen::emit_scene_header(*cs, name, what));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fixel-scenegen: %s\n", e.what());  // the message names the file
     return 1;

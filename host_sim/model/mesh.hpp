@@ -25,6 +25,10 @@ struct Mesh {
   std::vector<Vec3d> positions;
   std::vector<Vec3d> normals;  // unit, one per position
   std::vector<std::array<std::uint32_t, 3>> triangles;
+  // OBJ smoothing group of each triangle ("s N"; 0 = "s off", flat), or empty when the
+  // file has no "s" statement (one group). Read by crease_normals (mesh_normals.hpp).
+  std::vector<std::uint32_t> smoothing;
+  bool normals_from_file = false;  // every OBJ face corner had a "vn": kept as written
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return triangles.size(); }
@@ -49,11 +53,13 @@ void check_mesh_limits(long vertices, long triangles, const std::string& what);
 // Loads a Wavefront OBJ: polygons triangulated, every group merged into one mesh.
 // Validates before parsing: bad or out-of-range indices and NaN/Inf coordinates
 // are refused as "file:line: ..." (InputError). Missing normals (any face
-// corner without one) make the loader compute area-weighted vertex normals.
+// corner without one) make the loader compute area-weighted vertex normals
+// (crease_normals, mesh_normals.hpp, replaces them where a crease angle is asked for).
 Mesh load_obj(const std::string& path);
 
-// Builds the mesh an object names (procedural or OBJ).
-Mesh build_mesh(const MeshSpec& spec);
+// Builds the mesh an object names (procedural or OBJ). With crease_deg >= 0 the normals
+// are crease_normals' (mesh_normals.hpp), except an OBJ's own (every corner with a "vn").
+Mesh build_mesh(const MeshSpec& spec, double crease_deg = -1);
 
 // Area-weighted vertex normals from the triangles (replaces mesh.normals).
 void compute_normals(Mesh& mesh);

@@ -69,7 +69,8 @@ bool check_index(const std::string& tok, long so_far, long total, long& resolved
   return v > 0 ? v <= total : resolved >= 1;
 }
 
-void validate_obj(const std::string& path) {
+// Returns whether the file has any "s" (smoothing group) statement.
+bool validate_obj(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw InputError(path + ": cannot open mesh file");
   // getline splits on LF only: a CR-only file would be one long line.
@@ -91,12 +92,14 @@ void validate_obj(const std::string& path) {
   f.clear();
   f.seekg(0);
   long lineno = 0, cv = 0, ct = 0, cn = 0, faces = 0;
+  bool smoothing = false;
   while (std::getline(f, line)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream ls(line);
     std::string kw;
     if (!(ls >> kw) || kw[0] == '#') continue;
+    smoothing = smoothing || kw == "s";
     auto fail = [&](const std::string& what) {
       throw InputError(located_line(path, lineno, what));
     };
@@ -150,6 +153,7 @@ void validate_obj(const std::string& path) {
     throw InputError(path + ": " + std::to_string(nv) + " vertices exceed the limit of " +
                      std::to_string(kMaxMeshVertices) + " (16-bit indices)");
   if (faces == 0) throw InputError(path + ": no faces");
+  return smoothing;
 }
 
 }  // namespace
@@ -161,7 +165,7 @@ Mesh load_obj(const std::string& path) {
   if (size > static_cast<std::uintmax_t>(kMaxObjBytes))
     throw InputError(path + ": " + std::to_string(size) + " bytes exceed the OBJ size limit of " +
                      std::to_string(kMaxObjBytes));
-  validate_obj(path);
+  const bool smoothing = validate_obj(path);
 
   tinyobj::ObjReaderConfig cfg;
   cfg.triangulate = true;
@@ -232,11 +236,14 @@ Mesh load_obj(const std::string& path) {
         tri[k] = it->second;
       }
       m.triangles.push_back(tri);
+      if (smoothing)
+        m.smoothing.push_back(fi < sh.mesh.smoothing_group_ids.size() ? sh.mesh.smoothing_group_ids[fi] : 0);
       at += 3;
     }
   }
   if (m.triangles.empty()) throw InputError(path + ": no faces");
   if (!all_normals) compute_normals(m);
+  m.normals_from_file = all_normals;
   return m;
 }
 

@@ -2,6 +2,7 @@
 
 #include "model/errors.hpp"
 #include "model/mesh.hpp"
+#include "model/mesh_normals.hpp"
 
 namespace fixel::host {
 namespace {
@@ -191,7 +192,9 @@ void compute_normals(Mesh& m) {
   for (auto& n : m.normals) n = unit(n);  // a vertex on no (or only degenerate) triangle gets +Z
 }
 
-Mesh build_mesh(const MeshSpec& s) {
+namespace {
+
+Mesh build_plain(const MeshSpec& s) {
   if (s.kind == "sphere") return make_sphere(s.segments, s.rings, s.radius);
   if (s.kind == "torus") return make_torus(s.segments, s.rings, s.radius, s.minor_radius);
   if (s.kind == "cube") return make_cube(s.size, s.segments);
@@ -199,6 +202,14 @@ Mesh build_mesh(const MeshSpec& s) {
   if (s.kind == "cylinder") return make_cylinder(s.segments, s.radius, s.height, s.caps);
   if (s.kind == "obj") return load_obj(s.file);
   throw InputError("unknown mesh type " + s.kind);
+}
+
+}  // namespace
+
+Mesh build_mesh(const MeshSpec& s, double crease_deg) {
+  Mesh m = build_plain(s);
+  if (crease_deg < 0 || m.normals_from_file) return m;
+  return crease_normals(m, crease_deg);
 }
 
 }  // namespace fixel::host

@@ -71,6 +71,8 @@ struct Object {
   std::string material;  // key into SceneSpec::materials
   ShadingSpec shading = ShadingSpec::phong;
   bool cull = true;  // back faces culled
+  // Crease-angle normals (model/mesh_normals.hpp) in degrees, or < 0: the mesh's own.
+  double crease_deg = -1;
 };
 
 struct SceneSpec {

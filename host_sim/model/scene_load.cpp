@@ -419,7 +419,7 @@ SceneSpec parse_scene(const std::string& text, const std::string& path) {
     os.fail("at most " + std::to_string(kMaxObjects) + " objects");
   for (size_t i = 0; i < os.raw().size(); ++i) {
     const Node o = os.at(i);
-    o.require_object({"mesh", "transform", "material", "shading", "cull"});
+    o.require_object({"mesh", "transform", "material", "shading", "cull", "crease_deg"});
     Object ob;
     if (!o.has("mesh")) o.fail("missing field \"mesh\"");
     ob.mesh = parse_mesh(o["mesh"], base);
@@ -434,6 +434,7 @@ SceneSpec parse_scene(const std::string& text, const std::string& path) {
         sh.fail("unknown shading \"" + sh.string() + "\" (expected one of: flat, gouraud, phong)");
     }
     if (o.has("cull")) ob.cull = o["cull"].boolean();
+    if (o.has("crease_deg")) ob.crease_deg = o["crease_deg"].number(0, 180);
     s.objects.push_back(ob);
   }
   return s;

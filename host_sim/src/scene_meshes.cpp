@@ -10,17 +10,19 @@ namespace fixel::host {
 LoadedScene load_scene_and_meshes(const std::string& path) {
   LoadedScene ls;
   ls.scene = load_scene(path);
-  using Key = std::tuple<std::string, int, int, double, double, double, double, bool, std::string>;
+  using Key =
+      std::tuple<std::string, int, int, double, double, double, double, bool, std::string, double>;
   std::map<Key, std::pair<std::shared_ptr<const CoreMesh>, std::shared_ptr<const Mesh>>> cache;
   long total_triangles = 0;
   for (size_t i = 0; i < ls.scene.objects.size(); ++i) {
     const MeshSpec& m = ls.scene.objects[i].mesh;
+    const double crease = ls.scene.objects[i].crease_deg;
     const Key key{m.kind, m.segments, m.rings, m.radius, m.minor_radius,
-                  m.size, m.height,   m.caps,  m.file};
+                  m.size, m.height,   m.caps,  m.file,   crease < 0 ? -1 : crease};
     auto it = cache.find(key);
     if (it == cache.end()) {
       try {
-        const Mesh built = build_mesh(m);
+        const Mesh built = build_mesh(m, crease);
         auto core =
             std::make_shared<const CoreMesh>(to_core_mesh(built, m.kind == "obj" ? m.file : path));
         auto deq = std::make_shared<const Mesh>(dequantised(*core));

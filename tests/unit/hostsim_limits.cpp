@@ -14,6 +14,7 @@
 
 #include "alloc_probe.hpp"
 #include "fixel_catch.hpp"
+#include "temp_dir.hpp"
 #include "model/errors.hpp"
 #include "model/mesh.hpp"
 #include "src/image.hpp"
@@ -28,14 +29,6 @@ namespace {
 // Far below any refused size, far above what parsing a header or a short file needs.
 constexpr size_t kSmall = 1u << 20;
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("fixel-limits-" + std::to_string(getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 std::vector<unsigned char> read_bytes(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -77,7 +70,7 @@ std::string error_of(const std::function<void()>& f) {
 }  // namespace
 
 TEST_CASE("a PNG whose header claims a huge image is refused before its pixels are allocated") {
-  TempDir d;
+  TempDir d("fixel-limits-");
   // The unpatched file loads: the patching itself is sound.
   const fs::path ok = png_claiming(d, 1, 1);
   CHECK(read_png(ok.string()).width == 1);
@@ -100,7 +93,7 @@ TEST_CASE("a PNG whose header claims a huge image is refused before its pixels a
 }
 
 TEST_CASE("an OBJ beyond the limits is refused before tinyobjloader or the mesh allocate") {
-  TempDir d;
+  TempDir d("fixel-limits-");
   SECTION("more vertices than 16-bit indices can address") {
     const fs::path p = d.path / "many-vertices.obj";
     {
@@ -160,7 +153,7 @@ TEST_CASE("an OBJ beyond the limits is refused before tinyobjloader or the mesh 
 }
 
 TEST_CASE("a scene file beyond its limits is refused before meshes are built") {
-  TempDir d;
+  TempDir d("fixel-limits-");
   SECTION("a scene file larger than 16 MiB is refused unread") {
     const fs::path p = d.path / "huge.json";
     { std::ofstream f(p); f << "{}"; }
