@@ -5,7 +5,7 @@
 #   host_sim/model/              core (scene model: scenes, meshes, view, lights, conversion)
 #   host_sim/reference/          core + model (the double reference)
 #   host_sim/src/                core + model + reference (the fixed path, images, commands)
-#   host_sim/show/, host_sim/cli/  anything above: the composition programs
+#   host_sim/show/, host_sim/cli/, host_sim/bake/  anything above: the composition programs
 # Run with cmake -DSRC=<source dir> [-DHOST_LINKS="<fixel_host's link closure>"] -P check-layers.cmake.
 # A quoted include's first path component names the folder it comes from; a bare
 # name ("x.hpp") is the including file's own folder or a generated header.

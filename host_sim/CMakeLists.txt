@@ -7,6 +7,7 @@
 #   devsim/     device simulators (panels, FT232H, GUD): core only -> fixel_devsim
 #   show/       boards made real or simulated, fixel-show, the panel command
 #   cli/        the fixel-sim command line                    -> fixel-sim
+#   bake/       the fixel-bake command line (docs/bake.md)    -> fixel-bake
 # Include paths are relative to host_sim/, e.g. #include "reference/..." .
 # cmake/check-layers.cmake (test unit.layers) checks the include directions.
 fixel_glob_library(fixel_scene_model ${CMAKE_CURRENT_SOURCE_DIR}/model
