@@ -7,6 +7,7 @@
 #   devsim/     device simulators (panels, FT232H, GUD): core only -> fixel_devsim
 #   show/       boards made real or simulated, fixel-show, the panel command
 #   cli/        the fixel-sim command line                    -> fixel-sim
+#   bake/       the fixel-bake command line (docs/bake.md)    -> fixel-bake
 # Include paths are relative to host_sim/, e.g. #include "reference/..." .
 # cmake/check-layers.cmake (test unit.layers) checks the include directions.
 fixel_glob_library(fixel_scene_model ${CMAKE_CURRENT_SOURCE_DIR}/model
@@ -46,3 +47,10 @@ target_link_libraries(fixel-sim PRIVATE fixel_sim_cli)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt AND FIXEL_WITH_BENCH)
   add_subdirectory(bench)
 endif()
+
+# bake/: fixel-bake, OBJ meshes -> a C++ header of const core data (docs/bake.md).
+add_executable(fixel-bake bake/main.cpp)
+target_compile_options(fixel-bake PRIVATE ${FIXEL_HOST_FLAGS})
+target_link_libraries(fixel-bake PRIVATE fixel::fixel_host CLI11::CLI11)
+include(GNUInstallDirs)
+install(TARGETS fixel-bake RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
