@@ -1088,6 +1088,25 @@ bool scene_valid(const Scene& s, const RenderTarget& t, const RendererLimits* l,
   return true;
 }
 
+// The frame ends early: the sink refused it, a line, or a buffer (acquire_lines).
+bool sink_abort(LineSink& sink, RenderStats& st) noexcept {
+  st.sink_aborted = true;
+  st.failed_limit = FrameLimit::sink;
+  sink.end_frame(false);
+  return false;
+}
+
+// Where the band from row y0 is rendered: the sink's own buffer when it offers one
+// (LineSink::acquire_lines), else the arena's. False: the sink aborted the frame.
+bool band_buffer(LineSink& sink, Frame& f, int32_t y0, int32_t band, uint8_t** out) noexcept {
+  const int32_t left = f.vp.height - y0;
+  uint8_t* own = nullptr;
+  if (!sink.acquire_lines(static_cast<uint16_t>(y0), static_cast<uint16_t>(band < left ? band : left), &own))
+    return sink_abort(sink, *f.st);
+  *out = own != nullptr ? own : f.band;
+  return true;
+}
+
 }  // namespace
 
 namespace {
@@ -1178,14 +1197,10 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   for (uint16_t o = 0; o < scene.object_count; ++o) project_object(f, o);
   collect_band(f, 0, 0);
 
-  if (!sink.begin_frame(info)) {
-    st.sink_aborted = true;
-    st.failed_limit = FrameLimit::sink;
-    sink.end_frame(false);
-    return false;
-  }
+  if (!sink.begin_frame(info)) return sink_abort(sink, st);
   const int32_t band = target.band_lines;
   int32_t band_start = 0;
+  uint8_t* out = f.band;  // the band being rendered (band_buffer)
   for (int32_t y = 0; y < f.vp.height; ++y) {
     if (y == f.band_end) collect_band(f, y, 0);
     for (;;) {
@@ -1194,7 +1209,8 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
       if (f.row_more == 0) break;
       collect_band(f, y, f.row_more);  // the next part of this row's triangles
     }
-    uint8_t* line = f.band + static_cast<size_t>(y - band_start) * f.stride;
+    if (y == band_start && !band_buffer(sink, f, band_start, band, &out)) return false;
+    uint8_t* line = out + static_cast<size_t>(y - band_start) * f.stride;
     if (!f.crowded || !render_crowded_row(f, y, line)) {
       if (static_cast<uint32_t>(f.n_act) > st.active_peak) st.active_peak = static_cast<uint32_t>(f.n_act);
       render_row(f, y, line);
@@ -1202,12 +1218,7 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
     }
     if (y - band_start + 1 == band || y + 1 == f.vp.height) {
       const uint16_t count = static_cast<uint16_t>(y - band_start + 1);
-      if (!sink.write_lines(static_cast<uint16_t>(band_start), count, f.band)) {
-        st.sink_aborted = true;
-        st.failed_limit = FrameLimit::sink;
-        sink.end_frame(false);
-        return false;
-      }
+      if (!sink.write_lines(static_cast<uint16_t>(band_start), count, out)) return sink_abort(sink, st);
       band_start = y + 1;
     }
   }

@@ -35,11 +35,25 @@ add_custom_command(OUTPUT ${_gen}/scene_pico.hpp
   VERBATIM)
 add_custom_target(fixel_pico_scene DEPENDS ${_gen}/scene_pico.hpp)
 
+# Line output: dma (the renderer fills FIXEL_PICO_LINE_BUFFERS caller-owned buffers that the
+# DMA sends while the next line renders) or blocking (each line waited for on the wire).
+set(FIXEL_PICO_OUTPUT dma CACHE STRING "line output: dma or blocking")
+set_property(CACHE FIXEL_PICO_OUTPUT PROPERTY STRINGS dma blocking)
+set(FIXEL_PICO_LINE_BUFFERS 2 CACHE STRING "line buffers for dma output (2..8)")
+if(FIXEL_PICO_OUTPUT STREQUAL "blocking")
+  set(_fixel_pico_buffers 0)
+elseif(FIXEL_PICO_OUTPUT STREQUAL "dma" AND FIXEL_PICO_LINE_BUFFERS GREATER_EQUAL 2 AND FIXEL_PICO_LINE_BUFFERS LESS_EQUAL 8)
+  set(_fixel_pico_buffers ${FIXEL_PICO_LINE_BUFFERS})
+else()
+  message(FATAL_ERROR "FIXEL_PICO_OUTPUT='${FIXEL_PICO_OUTPUT}' FIXEL_PICO_LINE_BUFFERS='${FIXEL_PICO_LINE_BUFFERS}': "
+          "expected dma with 2..8 buffers, or blocking")
+endif()
 add_executable(fixel_pico_spin src/main.cpp src/pico_spi_bus.cpp)
+target_compile_definitions(fixel_pico_spin PRIVATE FIXEL_PICO_LINE_BUFFERS=${_fixel_pico_buffers})
 add_dependencies(fixel_pico_spin fixel_pico_scene)
 target_include_directories(fixel_pico_spin PRIVATE src ${_gen} ${FIXEL_DIR}/firmware/common)
 target_compile_options(fixel_pico_spin PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -fno-exceptions -fno-rtti>)
-target_link_libraries(fixel_pico_spin fixel::core pico_stdlib hardware_spi hardware_dma hardware_pll hardware_clocks)
+target_link_libraries(fixel_pico_spin fixel::core pico_stdlib hardware_spi hardware_dma hardware_pll hardware_clocks hardware_irq hardware_sync)
 # Reports go out on UART0 (GP0); USB stdio is not used.
 pico_enable_stdio_uart(fixel_pico_spin 1)
 pico_enable_stdio_usb(fixel_pico_spin 0)

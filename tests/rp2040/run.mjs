@@ -12,8 +12,9 @@
 // Log records: kind u8, t_us u32 LE, n u32 LE, n bytes. Kinds: 0 bytes with D/C low,
 // 1 bytes with D/C high, 2 reset asserted, 3 reset released, 4 frame end.
 // uart.txt gets every line the firmware printed on UART0 (its per-frame stats).
-// Prints "FIXEL RP2040 frame k cycles=..." per frame (rp2040.core.cycles from the frame
-// pin's rise to its fall) and a summary. Exit: 0 done, 1 the firmware failed or ran past
+// Prints "FIXEL RP2040 frame k cycles=... wait_cycles=..." per frame (rp2040.core.cycles
+// from the frame pin's rise to its fall; of those, the cycles the wait pin was high: the
+// CPU waiting for the link or a free line buffer) and a summary. Exit: 0 done, 1 the firmware failed or ran past
 // its cycle budget, 2 bad arguments or files.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { ConsoleLogger, GPIOPinState, LogLevel, RP2040 } from 'rp2040js';
@@ -92,6 +93,7 @@ const statsLines = [];
 const uartLines = [];
 let frameStart = null;
 let spiBytes = 0, frameSpiStart = 0;
+let waitCycles = 0, waitStart = null; // cycles with the wait pin high, this frame
 
 function onPins(line) {
   const m = {};
@@ -99,16 +101,27 @@ function onPins(line) {
   for (const k of ['dc', 'reset', 'frame']) if (m[k] === undefined) failure = `pins line without ${k}: ${line}`;
   pins = m;
   mcu.gpio[m.reset].addListener((state) => event(state === GPIOPinState.Low ? 2 : 3));
+  if (m.wait !== undefined) {
+    mcu.gpio[m.wait].addListener((state, old) => {
+      if (state === GPIOPinState.High && old !== GPIOPinState.High) waitStart = core.cycles;
+      else if (state === GPIOPinState.Low && waitStart !== null) {
+        if (frameStart !== null) waitCycles += core.cycles - Math.max(waitStart, frameStart);
+        waitStart = null;
+      }
+    });
+  }
   mcu.gpio[m.frame].addListener((state, old) => {
     if (state === GPIOPinState.High && old !== GPIOPinState.High) {
       frameStart = core.cycles;
       frameSpiStart = spiBytes;
+      waitCycles = 0;
     } else if (state === GPIOPinState.Low && frameStart !== null) {
       event(4);
       const k = framesDone.length;
-      framesDone.push({ cycles: core.cycles - frameStart, spiBytes: spiBytes - frameSpiStart });
+      framesDone.push({ cycles: core.cycles - frameStart, spiBytes: spiBytes - frameSpiStart, waitCycles });
       frameStart = null;
-      console.log(`FIXEL RP2040 frame ${k} cycles=${framesDone[k].cycles} spi_bytes=${framesDone[k].spiBytes}`);
+      console.log(`FIXEL RP2040 frame ${k} cycles=${framesDone[k].cycles} wait_cycles=${waitCycles} ` +
+        `spi_bytes=${framesDone[k].spiBytes}`);
     }
   });
 }
@@ -182,10 +195,12 @@ if (failure) fail(1, failure);
 const spiHz = mcu.spi[0].clockFrequency;
 const cyc = framesDone.slice(0, args.frames).map((f) => f.cycles);
 const mean = cyc.reduce((s, c) => s + c, 0) / cyc.length;
+const waitMean = framesDone.slice(0, args.frames).reduce((s, f) => s + f.waitCycles, 0) / cyc.length;
 const linkFps = spiHz / (240 * 240 * 16);
 const bytes = framesDone[0].spiBytes;
 console.log(`FIXEL RP2040 clk_sys=${mcu.clkSys} spi=${spiHz} frames=${cyc.length} ` +
-  `cycles_mean=${Math.round(mean)} cycles_min=${Math.min(...cyc)} cycles_max=${Math.max(...cyc)}`);
+  `cycles_mean=${Math.round(mean)} cycles_min=${Math.min(...cyc)} cycles_max=${Math.max(...cyc)} ` +
+  `wait_cycles_mean=${Math.round(waitMean)} (${(waitMean / mean * 100).toFixed(1)} % of the frame)`);
 console.log(`FIXEL RP2040 fps=${(mcu.clkSys / mean).toFixed(2)} at ${mcu.clkSys / 1e6} MHz ` +
   `(frame ${(mean / mcu.clkSys * 1e3).toFixed(2)} ms); SPI link limit ${linkFps.toFixed(2)} fps ` +
   `(240x240x16 bits at ${spiHz / 1e6} MHz, ${(240 * 240 * 16 / spiHz * 1e3).toFixed(2)} ms); ` +

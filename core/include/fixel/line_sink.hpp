@@ -8,6 +8,15 @@
 // The data pointer is valid only during the call: a sink that needs the pixels later copies
 // them. A sink returns false to abort the frame (e.g. a transport error); the renderer then
 // stops, calls end_frame(false) and reports the abort in its stats.
+//
+// Sinks that own their line buffers (DMA ping-pong, line_buffers.hpp): before rendering each
+// band the renderer calls acquire_lines(y, count, &buf). When the sink sets buf, the band is
+// rendered straight into it (no copy): the renderer writes every pixel of those lines, then
+// passes the same pointer to write_lines, after which the buffer is the sink's again (it may
+// stay in flight until the transfer completes; the renderer does not touch it). acquire_lines
+// may wait for a transfer to free a buffer; returning false aborts the frame exactly as a
+// false write_lines does. The default leaves buf null: the band is rendered into the arena
+// and the pointer is valid only during write_lines, as above.
 #pragma once
 
 #include <stddef.h>
@@ -32,6 +41,15 @@ class LineSink {
   // `count` finished lines y, y+1, ..., y+count-1; line i starts at data + i * info.stride
   // and holds line_bytes(format, width) bytes in the frame's pixel format.
   virtual bool write_lines(uint16_t y, uint16_t count, const uint8_t* data) noexcept = 0;
+  // Optional: *buffer = where lines y..y+count-1 are to be rendered (line i at
+  // *buffer + i * info.stride, so at least count * stride bytes), or null (the default) for the
+  // renderer's own band buffer. Returns false to abort the frame.
+  virtual bool acquire_lines(uint16_t y, uint16_t count, uint8_t** buffer) noexcept {
+    (void)y;
+    (void)count;
+    *buffer = nullptr;
+    return true;
+  }
   // The frame is over; ok == false when it was refused or aborted.
   virtual void end_frame(bool ok) noexcept = 0;
 

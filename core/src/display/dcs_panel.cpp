@@ -78,6 +78,7 @@ void DcsPanel::set_window(uint16_t x0, uint16_t y0, uint16_t x1, uint16_t y1) no
 
 bool DcsPanel::begin_frame(const FrameInfo& info) noexcept {
   in_frame_ = false;
+  bus_.wait_all();  // a previous frame's transfers go first (end_frame waited already)
   if (!start_frame(info, rect_)) return false;
   bus_.clear_status();
   info_ = info;
@@ -93,15 +94,34 @@ bool DcsPanel::begin_frame(const FrameInfo& info) noexcept {
   return bus_.status() == BusStatus::ok;
 }
 
+bool DcsPanel::acquire_lines(uint16_t y, uint16_t count, uint8_t** buffer) noexcept {
+  (void)y;
+  *buffer = nullptr;
+  if (!in_frame_) return false;
+  if (ring_ == nullptr || size_t{count} * info_.stride > ring_->bytes_each()) return true;
+  bus_.wait(ring_->next_ticket());  // its last transfer must have left the buffer
+  if (bus_.status() != BusStatus::ok) return false;
+  *buffer = ring_->next();
+  return true;
+}
+
 bool DcsPanel::write_lines(uint16_t y, uint16_t count, const uint8_t* data) noexcept {
   if (!in_frame_) return false;
+  // A ring buffer the renderer filled: started, not waited for (acquire_lines waits).
+  const bool async = ring_ != nullptr && data == ring_->next();
   const size_t bpp = bits_per_pixel(frame_format_) / 8u;
   const size_t off = rect_.x * bpp, n = rect_.w * bpp;
   for (uint16_t i = 0; i < count; ++i) {
     const uint32_t line = static_cast<uint32_t>(y) + i;
     if (line < rect_.y || line >= static_cast<uint32_t>(rect_.y) + rect_.h) continue;
-    bus_.write(Dc::data, Rate::pixel, data + i * info_.stride + off, n);
+    const uint8_t* p = data + i * info_.stride + off;
+    if (async) {
+      bus_.start_write(Dc::data, Rate::pixel, p, n);
+    } else {
+      bus_.write(Dc::data, Rate::pixel, p, n);
+    }
   }
+  if (async) ring_->submit(bus_.writes_started());
   return bus_.status() == BusStatus::ok;
 }
 

@@ -27,6 +27,8 @@ bool Panel::start_frame(const FrameInfo& info, Rect& out) noexcept {
 }
 
 void BusPanel::end_frame(bool ok) noexcept {
+  // Started transfers (DMA) complete, aborted frame or not: their buffers are the caller's.
+  bus_.wait_all();
   if (in_frame_) bus_.flush();
   status_ = bus_.status();
   if (!ok && status_ == BusStatus::ok) status_ = BusStatus::protocol;

@@ -13,6 +13,7 @@ inline constexpr unsigned kDc = 20;       // D/C: low = command, high = data
 inline constexpr unsigned kReset = 21;    // RES, active low
 inline constexpr unsigned kBacklight = 22;  // BLK, high = on
 inline constexpr unsigned kFramePin = 15;   // high while a frame is rendered and sent (scope / harness)
+inline constexpr unsigned kWaitPin = 14;    // high while the CPU waits for the SPI link or a line buffer
 
 // clk_sys 133 MHz (PLL_SYS: 12 MHz * 133 / 6 / 2); clk_peri 125 MHz from PLL_USB
 // (12 MHz * 125 / 6 / 2), so that SPI0 runs at clk_peri / 2 = 62.5 MHz, the ST7789's

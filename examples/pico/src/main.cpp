@@ -1,12 +1,14 @@
 // fixel on a Raspberry Pi Pico: a lit model, turned a step per frame (spin.hpp), rendered
 // line by line by the fixel core straight into an ST7789 240x240 panel on SPI0. The
-// core's own DCS panel driver is the renderer's line sink; PicoSpiBus sends each finished
-// line by DMA while the next one is rendered. No frame buffer: the panel's GRAM is the
-// only copy of the image. UART0 (GP0, 115200) reports the pins, the clocks and each frame.
+// core's own DCS panel driver is the renderer's line sink; the renderer renders each line
+// straight into one of the line buffers below (LineBufferRing), and PicoSpiBus sends it by
+// DMA while the next one is rendered. No frame buffer: the panel's GRAM is the only copy of
+// the image. UART0 (GP0, 115200) reports the pins, the clocks and each frame.
 #include <stdio.h>
 
 #include "board.hpp"
 #include "fixel/display/dcs_panel.hpp"
+#include "fixel/line_buffers.hpp"
 #include "fixel/renderer.hpp"
 #include "hardware/clocks.h"
 #include "hardware/gpio.h"
@@ -34,6 +36,15 @@ void setup_clocks() {
 alignas(8) uint8_t g_arena[32 * 1024];  // the baked torus needs 15,520 (printed at start-up)
 fixel_pico::PicoSpiBus g_bus;
 
+// Line buffers the renderer fills and the DMA sends from (CMake: FIXEL_PICO_LINE_BUFFERS;
+// 0, FIXEL_PICO_OUTPUT=blocking, sends every line blocking from the renderer's own buffer).
+#ifndef FIXEL_PICO_LINE_BUFFERS
+#define FIXEL_PICO_LINE_BUFFERS 2
+#endif
+constexpr unsigned kLineBuffers = FIXEL_PICO_LINE_BUFFERS;
+constexpr size_t kLineBytes = 240 * 2;  // one RGB565 line of the panel
+alignas(4) uint8_t g_lines[kLineBuffers > 0 ? kLineBuffers : 1][kLineBytes];
+
 [[noreturn]] void halt(const char* why) {
   printf("FIXEL PICO halt: %s\n", why);
   for (;;) tight_loop_contents();
@@ -46,14 +57,20 @@ int main() {
   stdio_init_all();
   gpio_init(board::kFramePin);
   gpio_set_dir(board::kFramePin, GPIO_OUT);
-  printf("FIXEL PICO pins sck=%u tx=%u cs=%u dc=%u reset=%u backlight=%u frame=%u\n", board::kSpiSck,
-         board::kSpiTx, board::kCs, board::kDc, board::kReset, board::kBacklight, board::kFramePin);
+  printf("FIXEL PICO pins sck=%u tx=%u cs=%u dc=%u reset=%u backlight=%u frame=%u wait=%u\n", board::kSpiSck,
+         board::kSpiTx, board::kCs, board::kDc, board::kReset, board::kBacklight, board::kFramePin,
+         board::kWaitPin);
   const uint32_t spi_hz = g_bus.begin(board::kSpiHz);
   printf("FIXEL PICO clocks sys=%lu peri=%lu spi=%lu\n", static_cast<unsigned long>(clock_get_hz(clk_sys)),
          static_cast<unsigned long>(clock_get_hz(clk_peri)), static_cast<unsigned long>(spi_hz));
 
   fixel::display::DcsPanel panel(g_bus, fixel::display::kSt7789_240x240, 0);
   if (panel.init() != fixel::display::BusStatus::ok) halt("panel init");
+  uint8_t* lines[kLineBuffers > 0 ? kLineBuffers : 1];
+  for (unsigned i = 0; i < kLineBuffers; ++i) lines[i] = g_lines[i];
+  static fixel::LineBufferRing ring(lines, static_cast<uint8_t>(kLineBuffers), kLineBytes);
+  panel.use_line_buffers(&ring);  // ignored (blocking output) with fewer than two buffers
+  printf("FIXEL PICO output=%s line_buffers=%u\n", kLineBuffers >= 2 ? "dma" : "blocking", kLineBuffers);
 
   const fixel::RendererLimits limits = fixel_pico::limits();
   printf("FIXEL PICO arena need=%lu have=%lu\n", static_cast<unsigned long>(fixel::Renderer::arena_bytes(limits)),

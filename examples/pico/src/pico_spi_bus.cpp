@@ -1,11 +1,11 @@
 #include "pico_spi_bus.hpp"
 
-#include <string.h>
-
 #include "board.hpp"
 #include "hardware/dma.h"
 #include "hardware/gpio.h"
+#include "hardware/irq.h"
 #include "hardware/spi.h"
+#include "hardware/sync.h"
 #include "pico/time.h"
 
 namespace fixel_pico {
@@ -14,11 +14,21 @@ using fixel::display::Dc;
 using fixel::display::Rate;
 
 namespace {
+PicoSpiBus* g_bus = nullptr;  // the one bus the DMA interrupt reports to
+
+void dma_irq0() { g_bus->on_dma_done(); }
+
 void output_pin(unsigned pin, bool level) {
   gpio_init(pin);
   gpio_put(pin, level);
   gpio_set_dir(pin, GPIO_OUT);
 }
+
+// The wait pin is high while the CPU waits for the link (board.hpp).
+struct Waiting {
+  Waiting() { gpio_put(board::kWaitPin, true); }
+  ~Waiting() { gpio_put(board::kWaitPin, false); }
+};
 }  // namespace
 
 uint32_t PicoSpiBus::begin(uint32_t spi_hz) {
@@ -31,19 +41,68 @@ uint32_t PicoSpiBus::begin(uint32_t spi_hz) {
   output_pin(board::kDc, false);
   output_pin(board::kReset, true);
   output_pin(board::kBacklight, false);
+  output_pin(board::kWaitPin, false);
   dc_data_ = false;
 
   channel_ = dma_claim_unused_channel(true);
-  dma_channel_config c = dma_channel_get_default_config(static_cast<uint>(channel_));
+  const uint ch = static_cast<uint>(channel_);
+  dma_channel_config c = dma_channel_get_default_config(ch);
   channel_config_set_transfer_data_size(&c, DMA_SIZE_8);
   channel_config_set_read_increment(&c, true);
   channel_config_set_write_increment(&c, false);
   channel_config_set_dreq(&c, spi_get_dreq(spi0, true));
-  dma_channel_configure(static_cast<uint>(channel_), &c, &spi_get_hw(spi0)->dr, buffers_[0], 0, false);
+  dma_channel_configure(ch, &c, &spi_get_hw(spi0)->dr, nullptr, 0, false);
+  g_bus = this;
+  dma_channel_acknowledge_irq0(ch);
+  dma_channel_set_irq0_enabled(ch, true);
+  irq_set_exclusive_handler(DMA_IRQ_0, dma_irq0);
+  irq_set_enabled(DMA_IRQ_0, true);
   return actual;
 }
 
+void PicoSpiBus::start_head() {
+  const Pending& p = queue_[head_];
+  dma_channel_transfer_from_buffer_now(static_cast<uint>(channel_), p.bytes, p.n);
+}
+
+void PicoSpiBus::on_dma_done() {
+  dma_channel_acknowledge_irq0(static_cast<uint>(channel_));
+  if (count_ == 0) return;
+  write_done();  // the DMA has read the last byte: the buffer is the caller's again
+  head_ = (head_ + 1u) % kQueue;
+  count_ = count_ - 1u;
+  if (count_ != 0) start_head();
+}
+
+void PicoSpiBus::begin_write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
+  if (rate != Rate::pixel || dc != Dc::data || n == 0) {
+    Bus::begin_write(dc, rate, bytes, n);  // blocking, then complete
+    return;
+  }
+  if (!dc_data_) {
+    wait_idle();
+    set_dc(Dc::data);
+  }
+  if (count_ == kQueue) {
+    Waiting w;
+    while (count_ == kQueue) tight_loop_contents();
+  }
+  const uint32_t irq = save_and_disable_interrupts();
+  queue_[(head_ + count_) % kQueue] = Pending{bytes, static_cast<uint32_t>(n)};
+  count_ = count_ + 1u;
+  if (count_ == 1u) start_head();  // the DMA was idle
+  restore_interrupts(irq);
+}
+
+void PicoSpiBus::wait(uint32_t ticket) {
+  if (done(ticket)) return;
+  Waiting w;
+  while (!done(ticket)) tight_loop_contents();
+}
+
 void PicoSpiBus::wait_idle() {
+  Waiting w;
+  while (count_ != 0) tight_loop_contents();
   dma_channel_wait_for_finish_blocking(static_cast<uint>(channel_));
   while (spi_is_busy(spi0)) {
   }
@@ -57,33 +116,16 @@ void PicoSpiBus::set_dc(Dc dc) {
   gpio_put(board::kDc, dc_data_);
 }
 
-void PicoSpiBus::send_dma(const uint8_t* bytes, size_t n) {
-  dma_channel_transfer_from_buffer_now(static_cast<uint>(channel_), bytes, static_cast<uint32_t>(n));
-}
-
 void PicoSpiBus::write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
-  if (rate != Rate::pixel || dc != Dc::data) {
-    // D/C changes only when the shifter is empty; a few bytes, blocking.
-    wait_idle();
-    set_dc(dc);
-    spi_write_blocking(spi0, bytes, n);
+  if (n == 0) return;
+  if (rate == Rate::pixel && dc == Dc::data) {
+    wait(start_write(dc, rate, bytes, n));  // by DMA, from the caller's bytes, waited for
     return;
   }
-  while (n > 0) {
-    const size_t k = n < kBufferBytes ? n : kBufferBytes;
-    uint8_t* buf = buffers_[next_];
-    memcpy(buf, bytes, k);  // meanwhile the other buffer may still be on the wire
-    if (dc_data_) {
-      dma_channel_wait_for_finish_blocking(static_cast<uint>(channel_));
-    } else {
-      wait_idle();
-      set_dc(Dc::data);
-    }
-    send_dma(buf, k);
-    next_ ^= 1u;
-    bytes += k;
-    n -= k;
-  }
+  // D/C changes only when the shifter is empty; a few bytes, blocking.
+  wait_idle();
+  set_dc(dc);
+  spi_write_blocking(spi0, bytes, n);
 }
 
 void PicoSpiBus::set_reset(bool asserted) { gpio_put(board::kReset, !asserted); }

@@ -5,6 +5,15 @@
 // A Bus is implemented by MCU glue (SPI peripheral + GPIO), by the Linux
 // transports in boards/ (spidev+libgpiod, FT232H over libusb) and by the
 // device simulators in host_sim/devsim/. Freestanding: no OS calls here.
+//
+// Asynchronous writes (DMA): start_write(dc, rate, bytes, n) begins a write and returns its
+// ticket at once; the bytes must stay unchanged until that write has completed. The
+// transport reports each completion, in start order, by calling write_done() (from its DMA
+// interrupt, or from poll()); a write that fails still completes, with the error in
+// status(). done(ticket) / busy() ask, wait(ticket) / wait_all() block (calling poll()
+// meanwhile). A plain write() is sent after every write started before it. A transport
+// without DMA implements write() only: the default begin_write() sends through write() and
+// completes at once, so every bus takes both forms.
 #pragma once
 #include <stddef.h>
 #include <stdint.h>
@@ -54,11 +63,44 @@ class Bus {
 
   void delay_ms(uint32_t ms) { delay_us(ms * 1000u); }
 
+  // Starts n bytes with D/C at `dc`; returns the write's ticket (see the top of this file).
+  uint32_t start_write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
+    const uint32_t ticket = started_ + 1u;
+    started_ = ticket;  // before begin_write: a write may complete inside it
+    begin_write(dc, rate, bytes, n);
+    return ticket;
+  }
+  // Has the write with this ticket completed? (Ticket 0, or any older one: yes.)
+  bool done(uint32_t ticket) const { return static_cast<int32_t>(completed_ - ticket) >= 0; }
+  bool busy() const { return !done(started_); }
+  uint32_t writes_started() const { return started_; }
+  // Blocks until the write with this ticket has completed. The default calls poll() in a
+  // loop; a transport may override it (to sleep, or to measure the wait).
+  virtual void wait(uint32_t ticket) {
+    while (!done(ticket)) poll();
+  }
+  void wait_all() { wait(started_); }
+
  protected:
+  // The transport's half of start_write. Default: write() now, then completed.
+  virtual void begin_write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
+    write(dc, rate, bytes, n);
+    write_done();
+  }
+  // Called while waiting: a transport that has no completion interrupt checks its hardware
+  // here and calls write_done() for each finished write.
+  virtual void poll() {}
+  // The oldest started write has completed (safe from an interrupt handler: the only writer).
+  void write_done() { completed_ = completed_ + 1u; }
+
   Bus() = default;
   ~Bus() = default;
   Bus(const Bus&) = default;
   Bus& operator=(const Bus&) = default;
+
+ private:
+  volatile uint32_t started_ = 0;    // tickets handed out (only start_write writes it)
+  volatile uint32_t completed_ = 0;  // writes completed (only write_done writes it)
 };
 
 // A rectangle in panel (rotated, visible) coordinates, pixels.

@@ -6,6 +6,14 @@
 // with their window offsets, COLMOD RGB565/RGB666, and CASET/RASET/RAMWR
 // window streaming of the renderer's lines, full or dirty rectangle.
 //
+// DMA overlap: with use_line_buffers(&ring) the panel offers the ring's buffers to the
+// renderer (LineSink::acquire_lines), which renders each band straight into one; the panel
+// sends the band with Bus::start_write and returns at once, so band N is on the wire while
+// band N + 1 renders. Offering a buffer first waits (Bus::wait) for its previous transfer.
+// A bus error seen then, or after starting a band, aborts the frame; end_frame waits for
+// every transfer. Without a ring (or with a band larger than a buffer) lines go out through
+// the blocking Bus::write from the renderer's own band buffer, as before.
+//
 // Rotation r (0..3) turns the image r * 90 degrees clockwise on the glass.
 // MADCTL model (ST7789V / ILI9341 datasheets, "memory data access control"):
 // the address counters give a logical (x, y); MV exchanges them into
@@ -21,6 +29,7 @@
 #include "fixel/display/bus.hpp"
 #include "fixel/display/init_seq.hpp"
 #include "fixel/display/panel.hpp"
+#include "fixel/line_buffers.hpp"
 
 namespace fixel::display {
 
@@ -63,6 +72,11 @@ class DcsPanel final : public BusPanel {
 
   bool begin_frame(const FrameInfo& info) noexcept override;
   bool write_lines(uint16_t y, uint16_t count, const uint8_t* data) noexcept override;
+  bool acquire_lines(uint16_t y, uint16_t count, uint8_t** buffer) noexcept override;
+
+  // Buffers to render into and send by DMA (see the top of this file); nullptr: none. The
+  // ring must outlive its use; a ring that is not ok() is ignored.
+  void use_line_buffers(LineBufferRing* ring) noexcept { ring_ = ring != nullptr && ring->ok() ? ring : nullptr; }
 
   // Exposed for tests and the bytes-on-the-wire report.
   uint8_t madctl() const noexcept { return madctl_; }
@@ -81,6 +95,7 @@ class DcsPanel final : public BusPanel {
   uint8_t madctl_ = 0;
   uint16_t width_ = 0, height_ = 0, xoff_ = 0, yoff_ = 0;
   FrameInfo info_{};
+  LineBufferRing* ring_ = nullptr;
 };
 
 }  // namespace fixel::display
