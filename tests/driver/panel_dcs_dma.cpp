@@ -69,6 +69,7 @@ class LateBus final : public Bus {
   void heal() { fail_at_ = UINT64_MAX; }
 
   uint64_t completions = 0, completions_while_waiting = 0, polls = 0;
+  uint64_t idle_polls = 0;  // polls that completed nothing: the wait went on
   uint64_t changed_in_flight = 0;  // started writes whose bytes changed before completing
   size_t max_in_flight = 0;
   std::vector<const uint8_t*> started;  // where each started write's bytes were
@@ -83,7 +84,9 @@ class LateBus final : public Bus {
   }
   void poll() override {
     ++polls;
+    const uint64_t before = completions;
     step(true);
+    if (completions == before) ++idle_polls;
   }
 
  private:
@@ -193,7 +196,7 @@ TEST_CASE("DMA line buffers: late, out-of-step completions give the blocking pat
           INFO(pixel_format_name(f) << " band " << band << ", " << int(buffers) << " buffers, seed " << seed);
           WireLog log;
           SimBus wire(log);
-          LateBus bus(wire, seed, 6);
+          LateBus bus(wire, seed, 6u * band);  // steps: a band starts `band` writes
           DcsPanel panel(bus, kSt7789_240x240, 1, f);
           REQUIRE(panel.init() == BusStatus::ok);
           Ring r(buffers, band * stride);
@@ -204,14 +207,16 @@ TEST_CASE("DMA line buffers: late, out-of-step completions give the blocking pat
           CHECK(bus.changed_in_flight == 0);
           CHECK_FALSE(bus.busy());
           // Every line went out of a caller's buffer, started (not copied), and the ring was used
-          // in full: every buffer was in flight at once, and buffers were waited for.
+          // in full: every buffer was in flight at once (more lines than all but one hold), and
+          // buffers were waited for, some over several polls.
           REQUIRE(bus.started.size() == 240u);
           size_t outside = 0;
           for (const uint8_t* p : bus.started) outside += r.inside(p) ? 0u : 1u;
           CHECK(outside == 0);
-          CHECK(bus.max_in_flight == buffers);
+          CHECK(bus.max_in_flight > size_t{buffers - 1u} * band);
+          CHECK(bus.max_in_flight <= size_t{buffers} * band);
           CHECK(bus.completions_while_waiting > 0);
-          CHECK(bus.polls > bus.completions_while_waiting);  // some waits outlast a poll
+          CHECK(bus.idle_polls > 0);
         }
       }
     }
