@@ -11,7 +11,8 @@
 //
 // Sinks that own their line buffers (DMA ping-pong, line_buffers.hpp): before rendering each
 // band the renderer calls acquire_lines(y, count, &buf). When the sink sets buf, the band is
-// rendered straight into it (no copy): the renderer writes every pixel of those lines, then
+// rendered straight into it (no copy): the renderer writes every pixel of those lines (the
+// bits after the last pixel of a grey4 / mono1 line keep what the buffer held), then
 // passes the same pointer to write_lines, after which the buffer is the sink's again (it may
 // stay in flight until the transfer completes; the renderer does not touch it). acquire_lines
 // may wait for a transfer to free a buffer; returning false aborts the frame exactly as a
