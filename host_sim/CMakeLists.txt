@@ -25,6 +25,11 @@ if(TARGET fixel_host)
   endif()
 endif()
 
+# fixel-sim estimate finds the scene runner images of the firmware sub-builds here.
+if(FIXEL_FIRMWARE AND TARGET fixel_host)
+  target_compile_definitions(fixel_host PRIVATE FIXEL_FIRMWARE_BUILD_DIR="${CMAKE_BINARY_DIR}")
+endif()
+
 # Host tools that the firmware sub-builds need (scene -> const C++ data
 # generators) add themselves as dependencies of this target.
 add_custom_target(fixel_host_tools)

@@ -180,7 +180,7 @@ std::map<std::string, BoardDesc> load_boards(const std::string& path) {
     const std::string w = "boards." + it.key();
     const json& b = it.value();
     only_keys(c, b, w, {"description", "panel", "transport", "spidev", "ft232h", "gud", "fbdev", "pins", "rotation",
-                        "format", "size", "offset"});
+                        "format", "size", "offset", "mcu"});
     BoardDesc d;
     d.name = it.key();
     d.description = str(c, b, w, "description");
@@ -249,6 +249,19 @@ std::map<std::string, BoardDesc> load_boards(const std::string& path) {
     } else if (d.transport.rfind("mcu-", 0) != 0) {
       c.fail(w + ".transport", "unknown transport '" + d.transport + "'");
     }
+    if (b.contains("mcu")) {
+      const std::string wm = w + ".mcu";
+      const json& m = b["mcu"];
+      only_keys(c, m, wm, {"cpu", "mhz", "bus_hz"});
+      d.mcu_cpu = str(c, m, wm, "cpu");
+      d.mcu_mhz = static_cast<uint32_t>(num(c, m, wm, "mhz", 1, 2000));
+      if (m.contains("bus_hz")) d.mcu_bus_hz = static_cast<uint32_t>(num(c, m, wm, "bus_hz", 1000, 200000000));
+      else d.mcu_bus_hz = d.hz;
+      if (d.mcu_bus_hz == 0) c.fail(wm + ".bus_hz", "missing (this transport has no hz of its own)");
+    } else if (d.transport == "mcu-spi") {
+      c.fail(w + ".mcu", "missing (an mcu-spi board names its cpu, mhz and bus_hz)");
+    }
+    if (d.transport == "mcu-spi") d.hz = d.mcu_bus_hz;  // the panel's SPI clock
     check_caps(c, w, d);
     out.emplace(d.name, d);
   }

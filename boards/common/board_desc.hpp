@@ -20,7 +20,7 @@ struct BoardError : std::runtime_error {
 struct BoardDesc {
   std::string name, description;
   std::string panel;      // "st7789-240x240", "ssd1351-128x128", "ssd0323", "ssd1306-128x64", "gud", "fbdev", ...
-  std::string transport;  // "spidev", "ft232h", "gud", "fbdev", or "mcu-*" (firmware only)
+  std::string transport;  // "spidev", "ft232h", "gud", "fbdev", or "mcu-*" (an MCU drives the panel)
   uint8_t rotation = 0;
   std::string format;     // pixel format name, or "native"
   uint16_t width = 0, height = 0, x_offset = 0, y_offset = 0;
@@ -35,6 +35,12 @@ struct BoardDesc {
   // fbdev
   std::string fb_device;
   uint16_t fb_x = 0, fb_y = 0;
+  // "mcu" (optional; required for mcu-spi): the microcontroller that renders on this board,
+  // for fixel-show --sim's estimate (fixel-sim estimate): its core ("cortex-m0plus",
+  // "cortex-m3", "cortex-m4", "rv32imc"; checked by the estimate), core clock, and panel
+  // bus clock (mcu-spi: bus_hz is also hz; otherwise it defaults to hz).
+  std::string mcu_cpu;
+  uint32_t mcu_mhz = 0, mcu_bus_hz = 0;
 
   bool host_transport() const { return transport == "spidev" || transport == "ft232h" || transport == "gud" || transport == "fbdev"; }
 };

@@ -10,6 +10,7 @@
 // evaluation (fixel::shade, S1's material and light) over 1024 mesh normals:
 //   FIXEL BENCH lighting evaluations=1024 ticks=<t> instructions=<t*per tick>
 #include "fixel/checksum_sink.hpp"
+#include "drop_sink.hpp"
 #include "fixel/lighting.hpp"
 #include "fixel/renderer.hpp"
 #include "instruction_counter.hpp"
@@ -26,18 +27,11 @@ namespace sh = fw::semihost;
 
 alignas(8) uint8_t g_arena[64 * 1024];
 
-class DropSink final : public fixel::LineSink {
- public:
-  bool begin_frame(const fixel::FrameInfo&) noexcept override { return true; }
-  bool write_lines(uint16_t, uint16_t, const uint8_t*) noexcept override { return true; }
-  void end_frame(bool) noexcept override {}
-};
-
 bool bench_mode(fixel::Renderer& r, fixel::Shading mode, const char* name, bool affine = false) {
   const fixel::Scene& scene = S::scene_with(mode);
   auto target = fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither);
   target.affine = affine;
-  DropSink drop;
+  fw::DropSink drop;
   fixel::RenderStats stats;
   bool wrapped = false;
   fw::icount::counter_start();

@@ -6,7 +6,10 @@
 namespace fw::semihost {
 namespace {
 constexpr uint32_t kSysOpen = 0x01;
+constexpr uint32_t kSysClose = 0x02;
 constexpr uint32_t kSysWrite = 0x05;
+constexpr uint32_t kSysRead = 0x06;
+constexpr uint32_t kSysFlen = 0x0C;
 constexpr uint32_t kSysExitExtended = 0x20;
 constexpr uint32_t kAdpStoppedApplicationExit = 0x20026;
 
@@ -79,6 +82,28 @@ void write_hex(uint32_t v, int digits) {
   if (digits > 8) digits = 8;
   for (int i = 0; i < digits; ++i) buf[digits - 1 - i] = kHex[(v >> (4 * i)) & 0xFu];
   write(buf, static_cast<size_t>(digits));
+}
+
+int32_t open_read(const char* path) {
+  // mode 1 = "rb".
+  const uint32_t args[3] = {reinterpret_cast<uint32_t>(path), 1u, static_cast<uint32_t>(zlen(path))};
+  return static_cast<int32_t>(call(kSysOpen, args));
+}
+
+int32_t file_length(int32_t handle) {
+  const uint32_t args[1] = {static_cast<uint32_t>(handle)};
+  return static_cast<int32_t>(call(kSysFlen, args));
+}
+
+bool read(int32_t handle, void* buf, size_t len) {
+  const uint32_t args[3] = {static_cast<uint32_t>(handle), reinterpret_cast<uint32_t>(buf),
+                            static_cast<uint32_t>(len)};
+  return call(kSysRead, args) == 0;  // the number of bytes NOT read
+}
+
+void close(int32_t handle) {
+  const uint32_t args[1] = {static_cast<uint32_t>(handle)};
+  call(kSysClose, args);
 }
 
 void exit(int status) {

@@ -8,6 +8,7 @@
 #include "show/cmd_panel.hpp"
 #include "src/commands.hpp"
 #include "src/core_scene.hpp"
+#include "src/estimate.hpp"
 
 namespace fixel::host {
 namespace {
@@ -85,6 +86,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       "  fixel-sim compare --scene host_sim/scenes/default.json --outdir out/default\n"
       "  fixel-sim render --scene host_sim/scenes/s1-sphere.json --out s1.png --stats\n"
       "  fixel-sim bench --scene host_sim/scenes/s1-sphere.json --frames 50\n"
+      "  fixel-sim estimate --scene host_sim/scenes/s1-sphere.json --cpu cortex-m0plus --mhz 133 --bus-mhz 62.5\n"
       "Run 'fixel-sim <subcommand> --help' for each subcommand's options.");
 
   std::string fmt, sh, renderer = "fixed";
@@ -153,6 +155,24 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       "  valgrind --tool=callgrind fixel-sim bench --scene host_sim/scenes/s1-sphere.json "
       "--renderer fixed --shading phong --frames 1");
 
+  EstimateOptions eo;
+  auto* estimate = app.add_subcommand(
+      "estimate", "run one frame on an emulated MCU core (QEMU -icount) and estimate its frame rate");
+  estimate->add_option("--scene", eo.scene, "scene JSON file")->required();
+  estimate->add_option("--cpu", eo.cpu, "core: " + estimate_cpu_list())->required();
+  estimate->add_option("--mhz", eo.mhz, "core clock in MHz (default 133)");
+  estimate->add_option("--bus-mhz", eo.bus_mhz, "panel bus clock in MHz (default 62.5)");
+  estimate->add_option("--format", fmt, "pixel format of the panel (default: the scene's)");
+  estimate->add_option("--shading", sh, "override every object's shading: flat, gouraud, phong");
+  estimate->add_option("--qemu", eo.qemu, "QEMU program (default qemu-system-arm / qemu-system-riscv32 on PATH)");
+  estimate->add_option("--firmware", eo.firmware, "scene runner ELF (default: this build tree's, for --cpu)");
+  estimate->footer(
+      "Exit codes: 0 estimated, 1 the emulated frame differs from the host's (or the run failed),\n"
+      "2 bad input, 3 frame incomplete, 4 QEMU or the scene runner image is missing.\n"
+      "Examples:\n"
+      "  fixel-sim estimate --scene host_sim/scenes/s1-sphere.json --cpu cortex-m0plus --mhz 133 --bus-mhz 62.5\n"
+      "  fixel-sim estimate --scene host_sim/scenes/default.json --cpu rv32imc --mhz 160 --bus-mhz 40");
+
   PanelOptions po;
   auto* panel = app.add_subcommand(
       "panel", "push the render through a board's panel driver into its simulator");
@@ -211,6 +231,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       common(fmt, sh, bo);
       return cmd_bench(bo, out, err);
     }
+    if (*estimate) {
+      common(fmt, sh, eo);
+      return cmd_estimate(eo, out);
+    }
     if (*panel) {
       not_empty(po.out, "--out");
       return cmd_panel(po, out);
@@ -221,6 +245,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   } catch (const InputError& e) {
     err << "fixel-sim: error: " << e.what() << "\n";
     return 2;
+  } catch (const ToolMissing& e) {
+    err << "fixel-sim: error: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     err << "fixel-sim: failed: " << e.what() << "\n";
     return 1;

@@ -4,7 +4,10 @@
 // the split between render time and transfer time (time spent inside the
 // panel's line sink), plus bytes on the wire per frame against the minimum.
 // --sim runs the same driver on the board's device simulators instead of the
-// hardware (and checks that the glass shows exactly the rendered frame).
+// hardware (and checks that the glass shows exactly the rendered frame). The
+// host's frame rate says nothing about a device, so --sim reports instead the
+// board's MCU estimate (boards.json "mcu": cpu, mhz, bus_hz; src/estimate.hpp:
+// one frame on the emulated core under QEMU), or says that the board names no MCU.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -13,6 +16,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include "common/board_desc.hpp"
 #include "fixel/renderer.hpp"
@@ -21,6 +25,7 @@
 #include "show/real_board.hpp"
 #include "show/simulated_board.hpp"
 #include "src/core_scene.hpp"
+#include "src/estimate.hpp"
 #include "src/renderers.hpp"
 
 using namespace fixel;
@@ -152,11 +157,43 @@ int main(int argc, char** argv) {
     const double per = done ? total / done : 0, xfer = done ? timed.seconds / done : 0;
     const uint64_t wire = (sim ? simb->wire_bytes() : real->wire_bytes()) - wire0;
     const uint64_t minimum = uint64_t(line_bytes(panel.format(), panel.width())) * panel.height();
-    std::printf("board %s (%s%s), %ux%u %s: %d frames (%d failed) in %.3f s = %.1f fps\n", d.name.c_str(),
-                d.transport.c_str(), sim ? ", simulated" : "", panel.width(), panel.height(),
-                pixel_format_name(panel.format()), done, failed, total, done / (total > 0 ? total : 1));
-    std::printf("per frame: render %.3f ms (%.0f %%), transfer %.3f ms (%.0f %%)\n", (per - xfer) * 1e3,
-                per > 0 ? 100 * (per - xfer) / per : 0, xfer * 1e3, per > 0 ? 100 * xfer / per : 0);
+    if (!sim) {
+      std::printf("board %s (%s), %ux%u %s: %d frames (%d failed) in %.3f s = %.1f fps\n", d.name.c_str(),
+                  d.transport.c_str(), panel.width(), panel.height(), pixel_format_name(panel.format()), done, failed,
+                  total, done / (total > 0 ? total : 1));
+      std::printf("per frame: render %.3f ms (%.0f %%), transfer %.3f ms (%.0f %%)\n", (per - xfer) * 1e3,
+                  per > 0 ? 100 * (per - xfer) / per : 0, xfer * 1e3, per > 0 ? 100 * xfer / per : 0);
+    } else {
+      std::printf("board %s (%s, simulated), %ux%u %s: %d frames (%d failed) through the simulated panel\n",
+                  d.name.c_str(), d.transport.c_str(), panel.width(), panel.height(),
+                  pixel_format_name(panel.format()), done, failed);
+    }
+    int estimate_status = 0;
+    if (sim && d.mcu_cpu.empty()) {
+      std::printf("board %s names no MCU (boards.json \"mcu\": cpu, mhz, bus_hz): no device frame rate; "
+                  "this host ran %.1f fps, which is not the device's\n",
+                  d.name.c_str(), done / (total > 0 ? total : 1));
+    } else if (sim) {
+      host::EstimateRequest er;
+      if (!host::parse_estimate_cpu(d.mcu_cpu, er.cpu))
+        throw boards::BoardError("boards." + d.name + ".mcu.cpu: unknown core '" + d.mcu_cpu +
+                                 "' (known: " + host::estimate_cpu_list() + ")");
+      er.mhz = d.mcu_mhz;
+      er.bus_mhz = d.mcu_bus_hz / 1e6;
+      for (size_t i = 0; i < cs->objects.size(); ++i) cs->objects[i].model = original[i];  // the scene's own pose
+      try {
+        const host::Estimate e = host::run_estimate(*cs, er);
+        std::ostringstream report;
+        host::print_estimate(report, scene_path, *cs, er, e);
+        std::fputs(report.str().c_str(), stdout);
+      } catch (const host::ToolMissing& e) {
+        std::fprintf(stderr, "fixel-show: no device estimate: %s\n", e.what());
+        estimate_status = 4;
+      } catch (const host::FrameDiffers& e) {
+        std::fprintf(stderr, "fixel-show: no device estimate: %s\n", e.what());
+        estimate_status = 1;
+      }
+    }
     if (wire && done)
       std::printf("wire: %.0f bytes per frame, minimum %llu (pixels only), overhead %.3f %%\n", double(wire) / done,
                   (unsigned long long)minimum, 100.0 * (double(wire) / done - double(minimum)) / double(minimum));
@@ -165,7 +202,7 @@ int main(int argc, char** argv) {
       if (!simb->display_problem().empty()) std::fprintf(stderr, "simulator: panel %s\n", simb->display_problem().c_str());
       if (!simb->errors().empty() || !simb->display_problem().empty()) return 1;
     }
-    return failed ? 1 : 0;
+    return failed ? 1 : estimate_status;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fixel-show: %s\n", e.what());
     return 2;

@@ -247,11 +247,15 @@ class FbBoard final : public SimulatedBoard {
 
 }  // namespace
 
-bool has_simulated_path(const BoardDesc& d) { return d.transport.rfind("mcu-", 0) != 0 || d.panel == "ssd0323"; }
+bool has_simulated_path(const BoardDesc& d) {
+  return d.transport.rfind("mcu-", 0) != 0 || d.transport == "mcu-spi" || d.panel == "ssd0323";
+}
 
 std::unique_ptr<SimulatedBoard> make_simulated_board(const BoardDesc& d) {
   if (!has_simulated_path(d))
     throw BoardError("board '" + d.name + "' is firmware-only (" + d.transport + "); see firmware/README.md");
+  // An MCU's SPI to a DCS panel (ST7789, ...): the same wire and panel simulation as spidev.
+  if (d.transport == "mcu-spi") return std::make_unique<DcsBoard>(d);
   if (d.transport.rfind("mcu-", 0) == 0) return std::make_unique<SpiBoard<Ssd0323Sim, display::Ssd0323Panel>>(d, new Ssd0323Sim);
   if (d.transport == "gud") return std::make_unique<GudBoard>(d);
   if (d.transport == "fbdev") return std::make_unique<FbBoard>(d);

@@ -43,6 +43,14 @@ int cmd_bench(const BenchOptions& o, std::ostream& out, std::ostream& err);
 
 int cmd_accuracy(bool json, std::ostream& out);
 
+struct EstimateOptions : CommonOptions {
+  std::string scene, cpu, qemu, firmware;
+  double mhz = 133, bus_mhz = 62.5;
+};
+// Throws ToolMissing (src/estimate.hpp) when QEMU or the firmware image is missing and
+// FrameDiffers when the emulated frame is not the host's.
+int cmd_estimate(const EstimateOptions& o, std::ostream& out);
+
 // A progress line for sweeps over several scenes: drawn on stderr only when it
 // is a terminal, so logs and pipes stay quiet.
 class Progress {

@@ -4,7 +4,8 @@
 # CTest test with a timeout. A case reports SKIP (exit 77, CTest
 # SKIP_RETURN_CODE: not counted as passed) when QEMU or the toolchain is missing.
 file(GLOB _qemu_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(qemu_check ${_qemu_srcs})
+# With the firmware's scene reader (freestanding), for the scene-blob round trip.
+add_executable(qemu_check ${_qemu_srcs} ${PROJECT_SOURCE_DIR}/firmware/common/scene_blob.cpp)
 target_compile_options(qemu_check PRIVATE ${FIXEL_HOST_FLAGS})
 # firmware/common for the shared test patterns and scene code (freestanding headers).
 target_include_directories(qemu_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/firmware/common
@@ -93,6 +94,29 @@ add_test(NAME qemu.scenegen_matches_fixel_sim
          COMMAND qemu_check scenegen-matches-fixel-sim --scenes ${PROJECT_SOURCE_DIR}/firmware/scenes
                  --s1 ${PROJECT_SOURCE_DIR}/host_sim/scenes/s1-sphere.json)
 set_tests_properties(qemu.scenegen_matches_fixel_sim PROPERTIES LABELS qemu TIMEOUT 120 SKIP_RETURN_CODE 77)
+# No QEMU: the scene format between fixel-sim estimate and firmware/scene_runner.
+add_test(NAME qemu.scene_blob_roundtrip
+         COMMAND qemu_check scene-blob-roundtrip --scenes ${PROJECT_SOURCE_DIR}/host_sim/scenes)
+set_tests_properties(qemu.scene_blob_roundtrip PROPERTIES LABELS qemu TIMEOUT 120)
+
+# fixel-sim estimate: S1 on the emulated M0(+) and RV32IMC (scene runner images of the
+# sub-builds); "not run" without QEMU, a failure when the frame differs from the host's.
+set(_est_cpus cortex-m0plus)
+if(FIXEL_RISCV_FIRMWARE)
+  list(APPEND _est_cpus rv32imc)
+endif()
+foreach(cpu IN LISTS _est_cpus)
+  set(_est_qemu "${_qemu}")
+  if(cpu STREQUAL "rv32imc")
+    set(_est_qemu "${_qemu_rv}")
+  endif()
+  add_test(NAME qemu.estimate_s1_${cpu}
+           COMMAND fixel-sim estimate --scene ${PROJECT_SOURCE_DIR}/host_sim/scenes/s1-sphere.json --cpu ${cpu}
+                   --mhz 133 --bus-mhz 62.5 --qemu "${_est_qemu}")
+  set_tests_properties(qemu.estimate_s1_${cpu} PROPERTIES LABELS qemu TIMEOUT 120
+                       SKIP_REGULAR_EXPRESSION "QEMU not found;this build has no firmware sub-builds")
+endforeach()
+
 # No QEMU: the decoders accept exact images only.
 add_test(NAME qemu.decode_selftest COMMAND qemu_check decode-selftest)
 set_tests_properties(qemu.decode_selftest PROPERTIES LABELS qemu TIMEOUT 60)

@@ -5,7 +5,7 @@
 
 #include "decode.hpp"
 #include "ppm.hpp"
-#include "qemu_process.hpp"
+#include "src/qemu_process.hpp"
 
 namespace fixel::qemu {
 

@@ -9,9 +9,10 @@
 #include <sstream>
 #include <vector>
 
+#include "blob_cases.hpp"
 #include "case_util.hpp"
 #include "decode.hpp"
-#include "qemu_process.hpp"
+#include "src/qemu_process.hpp"
 #include "scene_cases.hpp"
 #include "selftest_cases.hpp"
 #include "test_pattern.hpp"
@@ -145,6 +146,7 @@ const std::map<std::string, Case>& cases() {
     };
     add_scene_cases(&m);
     add_selftest_cases(&m);
+    add_blob_cases(&m);
     return m;
   }();
   return all;

@@ -1,5 +1,5 @@
 // See qemu_process.hpp.
-#include "qemu_process.hpp"
+#include "src/qemu_process.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <fstream>
 #include <poll.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
@@ -32,6 +33,11 @@ Process::Process(const Options& opt) : opt_(opt) {
   if (mkdtemp(tmpl) == nullptr) throw std::runtime_error("mkdtemp failed");
   dir_ = tmpl;
   opt_.kernel = std::filesystem::absolute(opt.kernel).string();  // QEMU runs in dir_
+  for (const auto& [name, bytes] : opt.files) {
+    std::ofstream f(dir_ + "/" + name, std::ios::binary);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!f) throw std::runtime_error("cannot write " + dir_ + "/" + name);
+  }
 
   std::vector<std::string> args = {opt.qemu, "-M", opt.machine, "-display", "none", "-monitor", "none",
                                    "-serial", "none", "-nodefaults", "-semihosting-config",

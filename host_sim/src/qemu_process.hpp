@@ -1,12 +1,14 @@
-// Runs one qemu-system-arm guest for a test: starts it with a QMP socket in a
-// private temp directory, collects its console output (semihosting text goes
+// Runs one QEMU guest (qemu-system-arm / -riscv32) for the QEMU tests and for
+// fixel-sim estimate: starts it in a private temp directory (with a QMP socket
+// if asked, and the given input files, which semihosting SYS_OPEN finds there), collects its console output (semihosting text goes
 // to QEMU's stderr, merged with stdout here), waits for marker lines, takes
 // screendumps through QMP, and always kills QEMU and removes the temp
 // directory when the object goes away (also if the test itself is killed:
-// the child gets PR_SET_PDEATHSIG). Host-only test support code.
+// the child gets PR_SET_PDEATHSIG). Host only.
 #pragma once
 #include <string>
 #include <sys/types.h>
+#include <utility>
 #include <vector>
 
 namespace fixel::qemu {
@@ -18,6 +20,9 @@ struct Options {
   std::vector<std::string> extra;  // more arguments (-m 64, -icount shift=0, ...)
   bool qmp = false;                // open a QMP socket (needed for screendump)
   double timeout_s = 30;           // hard limit for the whole run
+  // Files written into the temp directory (QEMU's working directory) before it starts:
+  // name -> contents, for the guest to read through semihosting.
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 class Process {
