@@ -76,6 +76,13 @@ TEST_CASE("a malformed board table names the key", "[boards]") {
   CHECK(with(R"({"boards": {"b": {)" + ok_board + R"(, "colour": 1}}})").find("boards.b.colour: unknown key") != std::string::npos);
   CHECK(with(R"({"boards": {"b": {"description": "x"}}})").find("boards.b.panel: missing") != std::string::npos);
   CHECK(with("{not json").find("not valid JSON") != std::string::npos);
+  const std::string mcu_board =
+      R"("description": "x", "panel": "st7789-240x240", "transport": "mcu-spi", "rotation": 0, "format": "rgb565_be", "size": [240, 240], "offset": [0, 0])";
+  CHECK(with(R"({"boards": {"b": {)" + mcu_board + "}}}").find("boards.b.mcu: missing") != std::string::npos);
+  CHECK(with(R"({"boards": {"b": {)" + mcu_board + R"(, "mcu": {"cpu": "cortex-m3", "mhz": 50}}}})")
+            .find("boards.b.mcu.bus_hz: missing") != std::string::npos);
+  CHECK(with(R"({"boards": {"b": {)" + mcu_board + R"(, "mcu": {"cpu": "cortex-m3", "mhz": 50, "bus_hz": 8000000, "fpu": 1}}}})")
+            .find("boards.b.mcu.fpu: unknown key") != std::string::npos);
 }
 
 TEST_CASE("a scene rendered into every board's driver shows exactly host_sim's render", "[boards][scene]") {

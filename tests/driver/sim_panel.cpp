@@ -53,7 +53,7 @@ TEST_CASE("panel: every board of boards.json with a simulated path shows the dir
     CHECK(fs::file_size(out / (name + ".png")) > 100);
     ++run;
   }
-  CHECK(run >= 12);  // the table has 15 boards, 3 of them firmware-only
+  CHECK(run >= 13);  // the table has 16 boards, 3 of them firmware-only
   fs::remove_all(out);
 }
 

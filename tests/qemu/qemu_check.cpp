@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
   if (it == all.end()) return usage();
   a.qemu = a.get("qemu");
   a.elf = a.get("elf");
-  const bool needs_qemu = a.name != "scenegen-matches-fixel-sim" && a.name != "decode-selftest";  // host-only cases
+  const bool needs_qemu = a.name != "scenegen-matches-fixel-sim" && a.name != "decode-selftest" &&
+                          a.name != "scene-blob-roundtrip";  // host-only cases
   if (!needs_qemu) {
   } else if (a.qemu.empty() || !std::filesystem::exists(a.qemu)) {
     const std::string q = a.get("qemu-name", "qemu-system-arm"), pkg = a.get("qemu-package", "qemu-system-arm");
