@@ -1,6 +1,7 @@
 // Runs one QEMU guest (qemu-system-arm / -riscv32) for the QEMU tests and for
 // fixel-sim estimate: starts it in a private temp directory (with a QMP socket
-// if asked, and the given input files, which semihosting SYS_OPEN finds there), collects its console output (semihosting text goes
+// if asked, and the given input files, which semihosting SYS_OPEN finds there),
+// collects its console output (semihosting text goes
 // to QEMU's stderr, merged with stdout here), waits for marker lines, takes
 // screendumps through QMP, and always kills QEMU and removes the temp
 // directory when the object goes away (also if the test itself is killed:

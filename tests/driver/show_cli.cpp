@@ -1,6 +1,7 @@
 // fixel-show's command line: missing options and bad values exit 2 (not CLI11's own
 // codes such as 106) with one message, a wrong board name lists the boards, and a
-// board table naming a panel no driver has lists the valid panels.
+// board table naming a panel no driver has lists the valid panels; --sim prints
+// no host frame rate as a board's.
 #include <sys/wait.h>
 
 #include <array>
@@ -73,4 +74,21 @@ TEST_CASE("fixel-show --sim: an SSD1306 at rotation 1 is refused, not run as '0 
   std::remove(table.c_str());
   CHECK(r.rc == 2);
   CHECK(r.out.find("boards.oled.rotation: 1 is not supported by panel ssd1306-128x64") != std::string::npos);
+}
+
+TEST_CASE("fixel-show --sim: no host fps as the device's, and an unknown MCU core is named", "[show]") {
+  Run r = show("--sim --frames 1 --board rpi-st7789-240x240 --scene " + kScene);
+  CHECK(r.rc == 0);
+  CHECK(r.out.find("names no MCU") != std::string::npos);
+  CHECK(r.out.find("which is not the device's") != std::string::npos);
+  CHECK(r.out.find(" fps\n") == std::string::npos);  // the old "... = N fps" line
+  // An MCU board naming a core the estimate does not emulate.
+  const std::string table = std::string(FIXEL_BINARY_DIR) + "/show_cli_mcu.json";
+  std::ofstream(table) << R"({"boards": {"m": {"description": "x", "panel": "st7789-240x240", "transport": "mcu-spi",
+    "mcu": {"cpu": "cortex-m7", "mhz": 100, "bus_hz": 8000000},
+    "rotation": 0, "format": "rgb565_be", "size": [240, 240], "offset": [0, 0]}}})";
+  r = show("--sim --frames 1 --board m --scene " + kScene + " --boards-file " + table);
+  std::remove(table.c_str());
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("boards.m.mcu.cpu: unknown core 'cortex-m7'") != std::string::npos);
 }

@@ -196,5 +196,5 @@ TEST_CASE("an unknown subcommand suggests the nearest one") {
   CHECK(r.rc == 2);
   CHECK(r.err.find("unknown subcommand \"frobnicate\"") != std::string::npos);
   CHECK(r.err.find("did you mean") == std::string::npos);  // nothing is near
-  CHECK(r.err.find("render, compare, accuracy, bench, panel") != std::string::npos);
+  CHECK(r.err.find("render, compare, accuracy, bench, estimate, panel") != std::string::npos);
 }
