@@ -103,7 +103,7 @@ Estimate run_estimate(const CoreScene& cs, const EstimateRequest& r) {
   if (!std::filesystem::exists(e.firmware))
     throw ToolMissing("scene runner image " + e.firmware + " not found (build the firmware sub-builds: "
                       "cmake --build <build>, FIXEL_FIRMWARE=ON)");
-  e.machine = std::string("QEMU ") + run.machine + " (-icount shift=0)";
+  e.machine = std::string("QEMU ") + run.machine + ", -icount shift=0";
 
   // The host's own frame: the emulated one must be bit-identical.
   fixel::ChecksumSink host_sum;
