@@ -11,7 +11,9 @@ include(ExternalProject)
 # cortex-m4f is the core alone, hard float (what a Cortex-M4F firmware project
 # installs and links; examples/m4f-baremetal and tests/packaging use it); every
 # other sub-build is soft float.
-set(FIXEL_ARM_TARGETS cortex-m0 cortex-m3 cortex-m4 arm926ej-s cortex-m0-o2 cortex-m4f)
+# cortex-m0-min is the minimal configuration of fixel/config.hpp (Gouraud, RGB565, one light)
+# at -Os, only the micro:bit line app: its size and its S1 frame are tested (tests/qemu).
+set(FIXEL_ARM_TARGETS cortex-m0 cortex-m3 cortex-m4 arm926ej-s cortex-m0-o2 cortex-m4f cortex-m0-min)
 set(_bt_cortex-m0 MinSizeRel)
 set(_bt_cortex-m3 Release)
 set(_bt_cortex-m4 Release)
@@ -24,6 +26,14 @@ set(_cpu_cortex-m4f cortex-m4)
 set(_fpu_cortex-m4f fpv4-sp-d16)
 set(_abi_cortex-m4f hard)
 set(_core_only_cortex-m4f ON)
+set(_bt_cortex-m0-min MinSizeRel)
+set(_cpu_cortex-m0-min cortex-m0)
+set(_apps_cortex-m0-min lines_scene)
+# "|" separates the list (ExternalProject LIST_SEPARATOR).
+set(FIXEL_CONFIG_MINIMAL FIXEL_CONFIG_SHADING_FLAT=0 FIXEL_CONFIG_SHADING_PHONG=0 FIXEL_CONFIG_FORMAT_BGR565=0
+    FIXEL_CONFIG_FORMAT_RGB666=0 FIXEL_CONFIG_FORMAT_RGB888=0 FIXEL_CONFIG_FORMAT_XRGB8888=0
+    FIXEL_CONFIG_FORMAT_GREY4=0 FIXEL_CONFIG_FORMAT_MONO1=0 FIXEL_CONFIG_MAX_LIGHTS=1)
+string(JOIN "|" _config_cortex-m0-min ${FIXEL_CONFIG_MINIMAL})
 
 # fixel_cross_build(<target> <binary dir> <build type> <apps> <cmake args...>): one cross
 # sub-build of this tree (core + firmware) as the ExternalProject <target>; <apps> is the
@@ -41,6 +51,7 @@ function(fixel_cross_build target dir build_type apps)
       -DFIXEL_WERROR=${FIXEL_WERROR}
       -DFIXEL_HOST_BINARY_DIR=${CMAKE_BINARY_DIR}
       "-DFIXEL_FW_APPS=${apps}"
+    LIST_SEPARATOR "|"
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
     USES_TERMINAL_BUILD ON)
@@ -69,7 +80,8 @@ foreach(t IN LISTS FIXEL_ARM_TARGETS)
     -DFIXEL_ARM_CPU=${cpu}
     -DFIXEL_ARM_FLOAT_ABI=${abi}
     "-DFIXEL_ARM_FPU=${_fpu_${t}}"
-    -DFIXEL_CORE_ONLY=${core_only})
+    -DFIXEL_CORE_ONLY=${core_only}
+    "-DFIXEL_CONFIG_DEFINES=${_config_${t}}")
 endforeach()
 
 # fixel_no_float_test(<name> <nm> <archive> [<objdump>]): cmake/check-no-float.cmake on

@@ -27,6 +27,11 @@ target_include_directories(fixel_core PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_compile_features(fixel_core PUBLIC cxx_std_17)
 target_compile_options(fixel_core PRIVATE ${FIXEL_CORE_FLAGS})
+# Build options (fixel/config.hpp), e.g. -DFIXEL_CONFIG_DEFINES="FIXEL_CONFIG_SHADING_PHONG=0":
+# PUBLIC, because the options change types (LightingEnv's light array), so every file that
+# includes a core header must see the same ones.
+set(FIXEL_CONFIG_DEFINES "" CACHE STRING "fixel/config.hpp options (NAME=VALUE list) for the core and its users")
+target_compile_definitions(fixel_core PUBLIC ${FIXEL_CONFIG_DEFINES})
 # Consumers (tests, host tools) include core headers too; they must compile
 # cleanly under -Wconversion there as well, so the headers carry no warnings.
 

@@ -75,17 +75,20 @@ void pack_pixel(PixelFormat f, uint8_t* line, uint32_t x, PixelRgb8 c, uint32_t 
   switch (f) {
     case PixelFormat::rgb565_be:
     case PixelFormat::rgb565_le: {
+      if constexpr (!config::kFormatRgb565) return;  // compiled out: the renderer refuses it
       const uint32_t v = (q5(c.r, t) << 11) | (q6(c.g, t) << 5) | q5(c.b, t);
       put16(line + 2u * x, v, f == PixelFormat::rgb565_be);
       return;
     }
     case PixelFormat::bgr565_be:
     case PixelFormat::bgr565_le: {
+      if constexpr (!config::kFormatBgr565) return;  // compiled out: the renderer refuses it
       const uint32_t v = (q5(c.b, t) << 11) | (q6(c.g, t) << 5) | q5(c.r, t);
       put16(line + 2u * x, v, f == PixelFormat::bgr565_be);
       return;
     }
     case PixelFormat::rgb666: {
+      if constexpr (!config::kFormatRgb666) return;  // compiled out: the renderer refuses it
       // Rounded to 6 bits; 24-bit format, so never dithered.
       uint8_t* p = line + 3u * x;
       p[0] = u8(q6(c.r, kRoundThreshold) << 2);
@@ -94,6 +97,7 @@ void pack_pixel(PixelFormat f, uint8_t* line, uint32_t x, PixelRgb8 c, uint32_t 
       return;
     }
     case PixelFormat::rgb888: {
+      if constexpr (!config::kFormatRgb888) return;  // compiled out: the renderer refuses it
       uint8_t* p = line + 3u * x;
       p[0] = c.r;
       p[1] = c.g;
@@ -101,6 +105,7 @@ void pack_pixel(PixelFormat f, uint8_t* line, uint32_t x, PixelRgb8 c, uint32_t 
       return;
     }
     case PixelFormat::xrgb8888: {
+      if constexpr (!config::kFormatXrgb8888) return;  // compiled out: the renderer refuses it
       uint8_t* p = line + 4u * x;
       p[0] = c.b;
       p[1] = c.g;
@@ -109,6 +114,7 @@ void pack_pixel(PixelFormat f, uint8_t* line, uint32_t x, PixelRgb8 c, uint32_t 
       return;
     }
     case PixelFormat::grey4: {
+      if constexpr (!config::kFormatGrey4) return;  // compiled out: the renderer refuses it
       const uint32_t g = quantize8(luma8(c), 15, t);
       uint8_t& b = line[x >> 1];
       if ((x & 1u) == 0u) {
@@ -119,6 +125,7 @@ void pack_pixel(PixelFormat f, uint8_t* line, uint32_t x, PixelRgb8 c, uint32_t 
       return;
     }
     case PixelFormat::mono1: {
+      if constexpr (!config::kFormatMono1) return;  // compiled out: the renderer refuses it
       // 1 level step: lit when luma*1 + t >= 255, i.e. luma >= 128 undithered.
       const uint32_t on = quantize8(luma8(c), 1, t);
       const uint32_t bit = 0x80u >> (x & 7u);

@@ -627,9 +627,14 @@ uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, in
   if (x1 <= x0) return 0;
   const Lut565* lut = static_cast<const Lut565*>(c.lut);
   switch (static_cast<Shading>(a.shading)) {
-    case Shading::flat: fill_run(c.format, c.dither, a.v.flat, y, x0, x1, line); break;
+    // A mode compiled out (fixel/config.hpp) never gets here (the renderer refuses its
+    // scene); `if constexpr` keeps its span loops out of the link.
+    case Shading::flat:
+      if constexpr (config::kShadingFlat) fill_run(c.format, c.dither, a.v.flat, y, x0, x1, line);
+      break;
     case Shading::gouraud:
-      if (c.writer == SpanWriter::rgb16) {
+      if constexpr (!config::kShadingGouraud) {
+      } else if (c.writer == SpanWriter::rgb16) {
         shade_gouraud(a, y, x0, x1, Writer565{line, lut});
       } else if (c.writer == SpanWriter::rgb888) {
         if constexpr (kWriter888) shade_gouraud(a, y, x0, x1, Writer888{line});
@@ -638,7 +643,8 @@ uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, in
       }
       break;
     case Shading::phong:
-      if (c.fast != nullptr) {
+      if constexpr (!config::kShadingPhong) {
+      } else if (c.fast != nullptr) {
         if (c.writer == SpanWriter::rgb16) {
           shade_phong_fast(c, a, y, x0, x1, Writer565{line, lut});
         } else if (c.writer == SpanWriter::rgb888) {

@@ -1,6 +1,8 @@
 // frame_limit_name and describe_failure (render_stats.hpp): freestanding text, no printf.
 #include "fixel/render_stats.hpp"
 
+#include "fixel/pixel_format.hpp"
+
 namespace fixel {
 namespace {
 
@@ -43,6 +45,9 @@ const char* frame_limit_name(FrameLimit l) noexcept {
     case FrameLimit::scene: return "scene";
     case FrameLimit::camera: return "camera";
     case FrameLimit::sink: return "sink";
+    case FrameLimit::shading_compiled_out: return "shading_compiled_out";
+    case FrameLimit::format_compiled_out: return "format_compiled_out";
+    case FrameLimit::max_lights: return "max_lights";
   }
   return "unknown";
 }
@@ -62,6 +67,18 @@ size_t describe_failure(const RenderStats& s, char* buf, size_t n) noexcept {
     case FrameLimit::scene: t.put("the scene has a null mesh, material or array, or an object over 65534 triangles"); break;
     case FrameLimit::camera: t.put("the camera is outside the safe ranges (focal length, near/far)"); break;
     case FrameLimit::sink: t.put("the line sink stopped the frame"); break;
+    case FrameLimit::shading_compiled_out: {
+      constexpr const char* kModes[] = {"flat", "gouraud", "phong"};
+      t.put("shading mode ");
+      t.put(s.needed < 3 ? kModes[s.needed] : "?");
+      t.put(" is compiled out (fixel/config.hpp)");
+      break;
+    }
+    case FrameLimit::format_compiled_out:
+      t.put("pixel format ");
+      t.put(pixel_format_name(static_cast<PixelFormat>(s.needed)));
+      t.put(" is compiled out (fixel/config.hpp)");
+      break;
     default:
       t.put(frame_limit_name(s.failed_limit));
       t.put(" is ");

@@ -1098,6 +1098,10 @@ bool refuse(RenderStats& st, FrameLimit why, uint32_t value = 0, uint32_t needed
 bool scene_valid(const Scene& s, const RenderTarget& t, const RendererLimits* l, RenderStats& st) noexcept {
   if (t.width == 0 || t.height == 0 || t.band_lines == 0) return refuse(st, FrameLimit::target);
   if (static_cast<int>(t.format) >= kPixelFormatCount) return refuse(st, FrameLimit::target);  // not a PixelFormat
+  if (!pixel_format_compiled_in(t.format))
+    return refuse(st, FrameLimit::format_compiled_out, 0, static_cast<uint32_t>(t.format));
+  if (kMaxLights < 8 && s.lighting.light_count > kMaxLights)  // the full build clamps
+    return refuse(st, FrameLimit::max_lights, kMaxLights, s.lighting.light_count);
   if (s.object_count > 0 && s.objects == nullptr) return refuse(st, FrameLimit::scene);
   if (l != nullptr) {
     if (t.width > l->max_width) return refuse(st, FrameLimit::max_width, l->max_width, t.width);
@@ -1114,6 +1118,8 @@ bool scene_valid(const Scene& s, const RenderTarget& t, const RendererLimits* l,
   for (uint16_t o = 0; o < s.object_count; ++o) {
     const SceneObject& so = s.objects[o];
     if (so.mesh == nullptr || so.material == nullptr) return refuse(st, FrameLimit::scene);
+    if (!shading_compiled_in(so.shading))
+      return refuse(st, FrameLimit::shading_compiled_out, 0, static_cast<uint32_t>(so.shading));
     if (so.mesh->vertex_count > 0 && so.mesh->positions == nullptr) return refuse(st, FrameLimit::scene);
     if (so.mesh->triangle_count > 0 && so.mesh->triangles == nullptr) return refuse(st, FrameLimit::scene);
     if (so.mesh->triangle_count > kMaxTotalTriangles) return refuse(st, FrameLimit::scene);

@@ -58,6 +58,21 @@ bool render(fixel::Renderer& r, fixel::Shading mode, const char* name) {
   fw::report_stats(name, stats, ok);
   return ok && stats.capacity_dropped == 0;
 }
+// A mode the build compiled out (fixel/config.hpp) must be refused, not rendered: prints
+// "FIXEL REFUSED <name>: <describe_failure>" for the test; false if it was not refused so.
+bool refused(fixel::Renderer& r, fixel::Shading mode, const char* name) {
+  SemihostLines sink(name);
+  fixel::RenderStats stats;
+  const bool ok = r.render(S::scene_with(mode), fw::scene_target(S::kWidth, S::kHeight, S::kFormat, S::kDither), sink, &stats);
+  char why[96];
+  fixel::describe_failure(stats, why, sizeof why);
+  fw::semihost::write("FIXEL REFUSED ");
+  fw::semihost::write(name);
+  fw::semihost::write(": ");
+  fw::semihost::write(why);
+  fw::semihost::write("\n");
+  return !ok && stats.failed_limit == fixel::FrameLimit::shading_compiled_out;
+}
 }  // namespace
 
 int main() {
@@ -81,8 +96,17 @@ int main() {
   }
   fixel::Renderer renderer(limits, g_arena, sizeof g_arena);
   if (!renderer.ok()) return 11;
-  if (!render(renderer, fixel::Shading::gouraud, "gouraud")) return 12;
-  if (!render(renderer, fixel::Shading::phong, "phong")) return 13;
+  // A build without a mode (fixel/config.hpp) renders the others; the test is told which.
+  if constexpr (fixel::config::kShadingGouraud) {
+    if (!render(renderer, fixel::Shading::gouraud, "gouraud")) return 12;
+  } else {
+    if (!refused(renderer, fixel::Shading::gouraud, "gouraud")) return 14;
+  }
+  if constexpr (fixel::config::kShadingPhong) {
+    if (!render(renderer, fixel::Shading::phong, "phong")) return 13;
+  } else {
+    if (!refused(renderer, fixel::Shading::phong, "phong")) return 14;
+  }
   fw::report_memory();
   return 0;
 }

@@ -62,6 +62,24 @@ fixel_qemu_test(lcd_scene lcd-scene arm926ej-s lcd_scene)
 fixel_qemu_test(microbit_s1_lines lines-scene cortex-m0 lines_scene)
 # The same M0 line-streaming app on the mps2-an385 model (4 MiB RAM).
 fixel_qemu_test(m0_s1_lines_on_mps2 lines-scene cortex-m0 lines_scene_mps2 --machine mps2-an385)
+# The minimal configuration of fixel/config.hpp (cortex-m0-min: Gouraud, RGB565, one light):
+# S1 Gouraud on the micro:bit == the host's full build, and the core's linked text within
+# FIXEL_MIN_CORE_TEXT_MAX and below the full build's (the options really drop code).
+# The goal is 16 KiB; the three options get the core from 39,346 to 31,794 bytes (with the
+# refusal check and describe_failure in the app), so the
+# gate is 32 KiB until more of the core (general lights, clipping) becomes optional.
+fixel_qemu_test(microbit_s1_lines_minimal lines-scene cortex-m0-min lines_scene --modes gouraud)
+set(FIXEL_MIN_CORE_TEXT_MAX 32768 CACHE STRING "most .text bytes the core may add to the minimal M0 -Os image")
+set(_min_require OFF)
+if(FIXEL_FIRMWARE)
+  set(_min_require ON)
+endif()
+add_test(NAME qemu.core_text_m0_minimal
+  COMMAND ${CMAKE_COMMAND} -DMAP=${CMAKE_BINARY_DIR}/arm/cortex-m0-min/bin/lines_scene.map
+          -DMAX_TEXT=${FIXEL_MIN_CORE_TEXT_MAX} -DFULL_MAP=${CMAKE_BINARY_DIR}/arm/cortex-m0/bin/lines_scene.map
+          -DREQUIRE=${_min_require} -P ${PROJECT_SOURCE_DIR}/firmware/core-link-size.cmake)
+set_tests_properties(qemu.core_text_m0_minimal PROPERTIES LABELS qemu TIMEOUT 60
+                     SKIP_REGULAR_EXPRESSION "FIXEL SKIP")
 fixel_qemu_test(bench_m0_an385 bench cortex-m0 bench --machine mps2-an385 --label M0-Os)
 fixel_qemu_test(bench_m0_o2_an385 bench cortex-m0-o2 bench --machine mps2-an385 --label M0-O2)
 fixel_qemu_test(bench_m3_an385 bench cortex-m3 bench --machine mps2-an385 --label M3)

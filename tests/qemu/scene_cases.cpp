@@ -186,8 +186,19 @@ int lines_scene(const Args& a, std::string* why) {
   std::string out;
   if (!run_to_exit(a, a.get("machine", "microbit"), {}, 0, &out, why)) return 1;
   std::string summary;
+  // --modes gouraud: a guest built without Phong (fixel/config.hpp) renders Gouraud only.
+  const std::string modes = a.get("modes", "gouraud,phong");
   for (auto mode : {Shading::gouraud, Shading::phong}) {
     const std::string name = mode == Shading::gouraud ? "gouraud" : "phong";
+    if (modes.find(name) == std::string::npos) {  // compiled out: the guest must report the refusal
+      const std::string want = "FIXEL REFUSED " + name + ": shading mode " + name + " is compiled out";
+      if (out.find(want) == std::string::npos) {
+        *why = name + ": no \"" + want + "\" line from the guest";
+        return 1;
+      }
+      summary += (summary.empty() ? "" : "; ") + name + " refused";
+      continue;
+    }
     const HostFrame hf = host_render(S::scene_with(mode), S::kWidth, S::kHeight, S::kFormat, S::kDither, S::kVertexCount,
                                      S::kTriangleCount, fw::app::kLinesMaxActive);
     if (!host_ok(hf, why)) return 1;
@@ -200,6 +211,10 @@ int lines_scene(const Args& a, std::string* why) {
       return 1;
     }
     summary += (summary.empty() ? "" : "; ") + name + " identical (" + std::to_string(hf.stats.pixels_covered) + " covered)";
+  }
+  if (modes.find("gouraud") == std::string::npos && modes.find("phong") == std::string::npos) {
+    *why = "--modes " + modes + " names neither gouraud nor phong";
+    return 1;
   }
   *why = summary;
   // --ram-limit: the micro:bit's 16 KiB budget on a board with more RAM (riscv32 virt).

@@ -274,3 +274,28 @@ TEST_CASE("band mode delivers the same frame in bands of N lines") {
     CHECK(c2.hash() != c1.hash());
   }
 }
+
+TEST_CASE("describe_failure names an option of fixel/config.hpp the build left out") {
+  // The full build has every option, so the renderer never sets these here; the minimal
+  // build's refusal is checked on the M0 (qemu.microbit_s1_lines_minimal).
+  RenderStats st;
+  char text[96];
+  st.failed_limit = FrameLimit::shading_compiled_out;
+  st.needed = static_cast<uint32_t>(Shading::phong);
+  describe_failure(st, text, sizeof text);
+  CHECK(std::string(text) == "shading mode phong is compiled out (fixel/config.hpp)");
+  st.failed_limit = FrameLimit::format_compiled_out;
+  st.needed = static_cast<uint32_t>(PixelFormat::grey4);
+  describe_failure(st, text, sizeof text);
+  CHECK(std::string(text) == "pixel format grey4 is compiled out (fixel/config.hpp)");
+  st.failed_limit = FrameLimit::max_lights;
+  st.limit_value = 1;
+  st.needed = 2;
+  describe_failure(st, text, sizeof text);
+  CHECK(std::string(text) == "max_lights is 1, the scene needs 2");
+  CHECK(std::string(frame_limit_name(FrameLimit::shading_compiled_out)) == "shading_compiled_out");
+  // Every mode and format is compiled in by default.
+  for (auto m : {Shading::flat, Shading::gouraud, Shading::phong}) CHECK(shading_compiled_in(m));
+  for (int i = 0; i < kPixelFormatCount; ++i) CHECK(pixel_format_compiled_in(static_cast<PixelFormat>(i)));
+  CHECK(kMaxLights == 8);
+}

@@ -31,6 +31,7 @@
 // For the per-pixel fast path (infinite viewer, directional lights) see lighting_fast.hpp.
 #pragma once
 
+#include "fixel/config.hpp"
 #include "fixel/rsqrt.hpp"
 #include "fixel/spec_table.hpp"
 
@@ -122,14 +123,15 @@ struct Light {
   }
 };
 
-constexpr int kMaxLights = 8;
+// 8 in the full build; FIXEL_CONFIG_MAX_LIGHTS (fixel/config.hpp) lowers it.
+constexpr int kMaxLights = config::kMaxLights;
 
 enum class Viewer : uint8_t { infinite, local };
 
 struct LightingEnv {
   RgbQ16 ambient;           // Ia
   Light lights[kMaxLights];
-  uint8_t light_count;      // 0..8 (clamped)
+  uint8_t light_count;      // 0..kMaxLights (clamped)
   Viewer viewer;
   Vec3<Q2_30> view_dir;     // infinite viewer: unit vector toward the viewer, e.g. (0, 0, 1)
 

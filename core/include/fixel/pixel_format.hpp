@@ -6,6 +6,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "fixel/config.hpp"
+
 namespace fixel {
 
 // One pixel as the shader produces it: 8 bits per channel, 0..255.
@@ -43,6 +45,22 @@ constexpr uint32_t bits_per_pixel(PixelFormat f) noexcept {
     case PixelFormat::mono1: return 1;
   }
   return 0;
+}
+
+// Is the format compiled into this build (fixel/config.hpp)?
+constexpr bool pixel_format_compiled_in(PixelFormat f) noexcept {
+  switch (f) {
+    case PixelFormat::rgb565_be:
+    case PixelFormat::rgb565_le: return config::kFormatRgb565;
+    case PixelFormat::bgr565_be:
+    case PixelFormat::bgr565_le: return config::kFormatBgr565;
+    case PixelFormat::rgb666: return config::kFormatRgb666;
+    case PixelFormat::rgb888: return config::kFormatRgb888;
+    case PixelFormat::xrgb8888: return config::kFormatXrgb8888;
+    case PixelFormat::grey4: return config::kFormatGrey4;
+    case PixelFormat::mono1: return config::kFormatMono1;
+  }
+  return false;
 }
 
 // Bytes of one line of `width` pixels (sub-byte formats round up; a line always starts

@@ -26,6 +26,10 @@ enum class FrameLimit : uint8_t {
   scene,            // a null mesh, material or array, or an object of over 65534 triangles
   camera,           // the camera (focal length, near/far) is outside the safe ranges
   sink,             // the line sink refused the frame or a line
+  // Options of fixel/config.hpp this build leaves out:
+  shading_compiled_out,  // an object's shading mode; `needed` is its Shading value
+  format_compiled_out,   // the target's format; `needed` is its PixelFormat value
+  max_lights,            // light_count over FIXEL_CONFIG_MAX_LIGHTS (limit_value) when below 8
 };
 
 // The name of a FrameLimit ("max_vertices", ...).

@@ -25,6 +25,12 @@ enum class Shading : uint8_t {
   phong,    // the normal interpolated, renormalised, the model at each pixel
 };
 
+// Is the mode compiled into this build (fixel/config.hpp)?
+constexpr bool shading_compiled_in(Shading s) noexcept {
+  return s == Shading::flat ? config::kShadingFlat
+                            : s == Shading::gouraud ? config::kShadingGouraud : config::kShadingPhong;
+}
+
 struct SceneObject {
   const Mesh* mesh = nullptr;
   Mat4<Q16_16> model = Mat4<Q16_16>::identity();  // model -> world (rows 0..2, affine)
