@@ -176,8 +176,9 @@ bool box_on_screen(const Viewport& vp, const V& v0, const V& v1, const V& v2, in
 // An eye coordinate at the int32 limit: beyond the safe range (|eye| < 2^15, geometry.hpp).
 bool saturated(const Vec3<Q16_16>& e) noexcept {
   // raw + 2^31 + 1 (mod 2^32) is 0 for INT32_MAX, 1 for INT32_MIN and above 1 otherwise.
-  auto at_limit = [](int32_t raw) { return static_cast<uint32_t>(raw) + 0x80000001u <= 1u; };
-  return at_limit(e.x.raw) | at_limit(e.y.raw) | at_limit(e.z.raw);
+  // Combined with | on integers (no branch per coordinate; clang rejects | on bools).
+  auto at_limit = [](int32_t raw) -> uint32_t { return static_cast<uint32_t>(raw) + 0x80000001u <= 1u ? 1u : 0u; };
+  return (at_limit(e.x.raw) | at_limit(e.y.raw) | at_limit(e.z.raw)) != 0u;
 }
 
 // Transforms and projects the three vertices of a source triangle, then makes its pieces.
