@@ -4,7 +4,8 @@
 #      incremental: the SDK is compiled the first time only);
 #   2. installs rp2040js with `npm ci` from the committed package-lock.json into WORK/emu
 #      (again only when the lock file changed; npm's cache is WORK/npm-cache);
-#   3. runs the firmware under rp2040js (run.mjs): SPI0 bytes + D/C -> WORK/spi.log;
+#   3. runs the firmware under rp2040js (run.mjs): SPI0 bytes + D/C -> WORK/spi.log; the
+#      CPU may wait for the link or a line buffer at most 5 % of a frame (DMA overlap);
 #   4. rp2040_check replays the log into fixel's ST7789 simulator and compares every
 #      frame with the host render.
 # Exit 77 (CTest: not run) when the SDK, the boot ROM, the ARM compiler, node or npm is
@@ -50,5 +51,6 @@ fi
 
 # 3. The emulated run; 4. the comparison.
 node "$work/emu/run.mjs" --bootrom "$bootrom" --image "$work/pico/fixel_pico_spin.bin" \
-  --log "$work/spi.log" --uart "$work/uart.txt" --frames "$frames" --max-cycles $((frames * 50000000))
+  --log "$work/spi.log" --uart "$work/uart.txt" --frames "$frames" --max-cycles $((frames * 50000000)) \
+  --max-wait-percent 5
 "$check" --log "$work/spi.log" --uart "$work/uart.txt" --frames "$frames"

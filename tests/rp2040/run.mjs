@@ -14,8 +14,8 @@
 // uart.txt gets every line the firmware printed on UART0 (its per-frame stats).
 // Prints "FIXEL RP2040 frame k cycles=... wait_cycles=..." per frame (rp2040.core.cycles
 // from the frame pin's rise to its fall; of those, the cycles the wait pin was high: the
-// CPU waiting for the link or a free line buffer) and a summary. Exit: 0 done, 1 the firmware failed or ran past
-// its cycle budget, 2 bad arguments or files.
+// CPU waiting for the link or a free line buffer) and a summary. Exit: 0 done, 1 the firmware failed, ran past
+// its cycle budget or waited more than --max-wait-percent of its frames, 2 bad arguments or files.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { ConsoleLogger, GPIOPinState, LogLevel, RP2040 } from 'rp2040js';
 
@@ -35,10 +35,13 @@ function parseArgs(argv) {
     else if (k === '--uart') a.uart = v;
     else if (k === '--frames') a.frames = Number(v);
     else if (k === '--max-cycles') a.maxCycles = Number(v);
+    else if (k === '--max-wait-percent') a.maxWaitPercent = Number(v);
     else fail(2, `unknown option ${k}`);
   }
   for (const k of ['bootrom', 'image', 'log', 'uart']) if (!a[k]) fail(2, `--${k} is required`);
   if (!Number.isInteger(a.frames) || a.frames < 1) fail(2, '--frames: a positive integer');
+  if (a.maxWaitPercent !== undefined && !(a.maxWaitPercent >= 0 && a.maxWaitPercent <= 100))
+    fail(2, '--max-wait-percent: a number in 0..100');
   return a;
 }
 
@@ -206,3 +209,14 @@ console.log(`FIXEL RP2040 fps=${(mcu.clkSys / mean).toFixed(2)} at ${mcu.clkSys 
   `(240x240x16 bits at ${spiHz / 1e6} MHz, ${(240 * 240 * 16 / spiHz * 1e3).toFixed(2)} ms); ` +
   `link busy ${((bytes * 8 / spiHz) / (mean / mcu.clkSys) * 100).toFixed(1)} % of the frame`);
 console.log(`FIXEL RP2040 emulated ${core.cycles} cycles in ${wallS.toFixed(1)} s`);
+
+// The overlap: with DMA the CPU waits only where a line renders faster than the previous
+// one sends, and for the frame's last line; blocking output waits for every line (17 % of
+// the frame on the Pico example). A wait of 0 means the wait pin was never seen.
+if (args.maxWaitPercent !== undefined) {
+  const waitPercent = (waitMean / mean) * 100;
+  if (waitMean === 0) fail(1, 'the wait pin never went high: the overlap cannot be measured');
+  if (waitPercent > args.maxWaitPercent)
+    fail(1, `the CPU waited ${waitPercent.toFixed(1)} % of the frame for the link or a line buffer, ` +
+      `more than --max-wait-percent ${args.maxWaitPercent}: rendering and sending do not overlap`);
+}
