@@ -2,6 +2,8 @@
 // here is a hard-coded measurement.
 #include "sweep/report.hpp"
 
+#include "sweep/peers.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -54,6 +56,19 @@ const json* find_point(const json& sweeps, const std::string& sweep, const std::
   return nullptr;
 }
 
+// fixel's instructions per input triangle on the peers' sphere, beside theirs (peers.hpp).
+void per_triangle_section(std::ostream& o, const json& si, const std::string& img) {
+  o << "\nPer input triangle on the " << big(kPeerSphereTriangles)
+    << "-triangle sphere, against the peers' figures counted the same way (Gouraud) and the target of "
+    << big(kTargetPerTriangle) << ". Chart: `per-triangle-ir.png`.\n\n";
+  o << "![per-triangle cost](" << img << "per-triangle-ir.png)\n\n| renderer | instructions per triangle |\n| --- | ---: |\n";
+  for (const char* mode : {"flat", "gouraud", "phong"})
+    if (const json* p = find_point(si, "triangles", mode, kPeerSphereTriangles))
+      o << "| fixel " << mode << " | " << big((*p)["instructions_per_triangle"]) << " |\n";
+  for (const auto& peer : kPeersPerTriangle)
+    o << "| " << peer.name << " gouraud | " << big(peer.instructions_per_triangle) << " |\n";
+}
+
 void sweep_tables(std::ostream& o, const json& ir, const json& ns, const std::string& img) {
   const json empty = json::object();
   const json& si = ir.contains("sweeps") ? ir["sweeps"] : empty;
@@ -89,6 +104,7 @@ void sweep_tables(std::ostream& o, const json& ir, const json& ns, const std::st
     o << "\nGrowth (least-squares slope of log cost over log x; 1 = linear):";
     for (const auto& m : src[name]) o << " " << m["shading"].get<std::string>() << " " << num(m["growth_exponent"], 2) << ";";
     o << " measured on " << (si.contains(name) ? "instructions" : "wall clock") << ".\n";
+    if (name == "triangles" && si.contains(name)) per_triangle_section(o, si, img);
   }
 }
 
@@ -186,8 +202,7 @@ void write_report(const std::string& results, const std::string& out, const std:
       o << "| " << mode << " | " << num((*p)["instructions_per_pixel"]) << " | " << num((*p)["instructions_per_triangle"])
         << " | " << big((*p)["pixels_covered"]) << " | " << goal << " |\n";
     }
-    o << "\nPeers on the same scene, counted the same way (flat / Gouraud / Phong): tgx (float) 62 / 80 / none,\n"
-         "small3dlib 114 / 151 / 297 (float Phong), TinyGL 143 / 165 / no highlight.\n";
+    o << "\nPeers on the same scene, counted the same way (flat / Gouraud / Phong): " << kPeersS1Text << ".\n";
   }
   sweep_tables(o, ir, ns, image_prefix);
 

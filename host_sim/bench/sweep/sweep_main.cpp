@@ -28,6 +28,7 @@
 #include "model/errors.hpp"
 #include "src/core_scene.hpp"
 #include "sweep/loglog_plot.hpp"
+#include "sweep/peers.hpp"
 #include "sweep/report.hpp"
 #include "sweep/sweep_scene.hpp"
 
@@ -135,8 +136,9 @@ Sweep make_sweep(const std::string& name, bool quick) {
     }
   } else if (name == "triangles") {
     // Up to 65k, not 100k: the core renders at most 65534 triangles per frame (16-bit links).
+    // 36,480 is the sphere the peers' per-triangle figures were counted on (peers.hpp).
     s.x_label = "triangles (UV sphere)";
-    for (long t : quick ? std::vector<long>{100, 300} : std::vector<long>{100, 300, 1000, 3000, 10000, 30000, 65000}) {
+    for (long t : quick ? std::vector<long>{100, 300} : std::vector<long>{100, 300, 1000, 3000, 10000, 36480, 65000}) {
       SweepPoint p = with_triangles(base, t);
       s.points.push_back({p, static_cast<double>(2 * p.segments * (p.rings - 1))});
     }
@@ -174,6 +176,26 @@ void plot(const std::string& path, const Sweep& sw, const std::vector<std::vecto
     pl.series.push_back(fixed);
     if (!instructions && rs.front().float_ns > 0) pl.series.push_back(ref);
   }
+  host::write_png(path, pl.draw());
+}
+
+// Instructions per input triangle over the triangles sweep, with the peers' figures and the
+// target on the sphere they were counted on (peers.hpp), so the gap can be seen.
+void plot_per_triangle(const std::string& path, const Sweep& sw, const std::vector<std::vector<Result>>& per_mode) {
+  LogLogPlot pl;
+  pl.title = "fixel: instructions per input triangle (callgrind) against peers";
+  pl.x_label = sw.x_label;
+  pl.y_label = "instructions / triangle";
+  for (const auto& rs : per_mode) {
+    PlotSeries s{std::string("fixel ") + host::to_string(rs.front().p.shading), {}, {}};
+    for (const auto& r : rs)
+      if (r.triangles > 0) s.x.push_back(r.x), s.y.push_back(r.ir / static_cast<double>(r.triangles));
+    pl.series.push_back(s);
+  }
+  for (const auto& peer : kPeersPerTriangle)
+    pl.series.push_back({std::string(peer.name) + " gouraud", {kPeerSphereTriangles}, {peer.instructions_per_triangle}});
+  const double x0 = sw.points.front().second, x1 = sw.points.back().second;
+  pl.series.push_back({"target", {x0, x1}, {kTargetPerTriangle, kTargetPerTriangle}});
   host::write_png(path, pl.draw());
 }
 
@@ -244,6 +266,8 @@ int run(const Options& o) {
       per_mode.push_back(rs);
     }
     plot((std::filesystem::path(o.out) / (sw.name + (counting ? "-ir.png" : "-ns.png"))).string(), sw, per_mode, counting);
+    if (counting && sw.name == "triangles")
+      plot_per_triangle((std::filesystem::path(o.out) / "per-triangle-ir.png").string(), sw, per_mode);
   }
   std::ofstream(std::filesystem::path(o.out) / (counting ? "sweep-ir.json" : "sweep-ns.json")) << js.dump(2) << "\n";
   return 0;
