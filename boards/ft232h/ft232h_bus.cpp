@@ -31,7 +31,7 @@ bool Ft232hBus::send(const uint8_t* p, size_t n) {
   int stalls = 0;
   while (n > 0) {
     int done = 0;
-    const int rc = port_->bulk_out(mpsse::kEpOut, p, static_cast<int>(n), &done, cfg_.timeout_ms);
+    const int rc = port_->bulk_out(ep_out_, p, static_cast<int>(n), &done, cfg_.timeout_ms);
     counts_.usb_bytes += static_cast<uint64_t>(done > 0 ? done : 0);
     ++counts_.bulk_writes;
     if (rc != kUsbOk) {
@@ -69,7 +69,7 @@ bool Ft232hBus::setup_mpsse() {
   bool synced = false;
   for (int tries = 0; tries < 8 && !synced; ++tries) {
     int got = 0;
-    const int rc = port_->bulk_in(mpsse::kEpIn, in, sizeof in, &got, cfg_.timeout_ms);
+    const int rc = port_->bulk_in(ep_in_, in, sizeof in, &got, cfg_.timeout_ms);
     if (rc != kUsbOk && rc != kUsbTimeout) {
       fail(usb_error_status(rc), std::string("FT232H sync read: ") + usb_error_name(rc));
       return false;
@@ -120,6 +120,16 @@ BusStatus Ft232hBus::open() {
                   ": " + usb_error_name(err);
     return status_;
   }
+  // A real FT232H has 0x81 and 0x02; a port that reads the descriptor may say otherwise.
+  const UsbEndpoints eps = port_->endpoints();
+  const std::string no_bulk = usb_missing_bulk(eps, true, true);
+  if (!no_bulk.empty()) {
+    status_ = BusStatus::protocol;
+    error_text_ = "FT232H: " + no_bulk;
+    return status_;
+  }
+  ep_out_ = eps.known ? eps.bulk_out : mpsse::kEpOut;
+  ep_in_ = eps.known ? eps.bulk_in : mpsse::kEpIn;
   setup_mpsse();
   return status_;
 }

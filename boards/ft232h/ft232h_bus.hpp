@@ -72,6 +72,7 @@ class Ft232hBus final : public display::Bus {
   std::unique_ptr<UsbPort> port_;
   std::vector<uint8_t> buf_;
   size_t open_cmd_ = SIZE_MAX;  // offset of the 0x11 command still being extended
+  uint8_t ep_out_ = 0, ep_in_ = 0;  // the interface's bulk endpoints
   uint16_t value_ = 0, dir_ = 0;
   display::BusStatus status_ = display::BusStatus::absent;
   bool needs_resync_ = false, reconnected_ = false;

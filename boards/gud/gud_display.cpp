@@ -81,6 +81,8 @@ BusStatus GudDisplay::init() noexcept {
     fail(usb_error_status(err), std::string("open ") + id + ": " + usb_error_name(err));
     return status_;
   }
+  const std::string no_bulk = usb_missing_bulk(port_->endpoints(), false, true);
+  if (!no_bulk.empty()) { fail(BusStatus::protocol, no_bulk); return status_; }
   uint8_t buf[256];
   // Descriptor.
   int rc = get(gud::REQ_GET_DESCRIPTOR, 0, buf, gud::DisplayDescriptor::kSize);

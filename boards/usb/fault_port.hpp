@@ -29,7 +29,7 @@ class FaultPort final : public UsbPort {
   int bulk_out(uint8_t ep, const uint8_t* data, int len, int* transferred, unsigned timeout_ms) override;
   int bulk_in(uint8_t ep, uint8_t* data, int len, int* transferred, unsigned timeout_ms) override;
   uint16_t interface_number() const override { return inner_.interface_number(); }
-  uint8_t bulk_out_endpoint() const override { return inner_.bulk_out_endpoint(); }
+  UsbEndpoints endpoints() const override { return inner_.endpoints(); }
 
  private:
   UsbPort& inner_;

@@ -4,8 +4,10 @@
 #include <libusb-1.0/libusb.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <thread>
+#include <utility>
 
 #include "usb/usb_port.hpp"
 
@@ -15,8 +17,8 @@ namespace {
 
 class LibusbPort final : public UsbPort {
  public:
-  LibusbPort(libusb_context* ctx, libusb_device_handle* h, int iface, uint8_t ep_out)
-      : ctx_(ctx), h_(h), iface_(iface), ep_out_(ep_out) {}
+  LibusbPort(libusb_context* ctx, libusb_device_handle* h, int iface, UsbEndpoints eps)
+      : ctx_(ctx), h_(h), iface_(iface), eps_(std::move(eps)) {}
   ~LibusbPort() override {
     libusb_release_interface(h_, iface_);
     libusb_close(h_);  // auto-detach re-attaches the kernel driver
@@ -35,7 +37,7 @@ class LibusbPort final : public UsbPort {
                                         timeout_ms));
   }
   uint16_t interface_number() const override { return static_cast<uint16_t>(iface_); }
-  uint8_t bulk_out_endpoint() const override { return ep_out_; }
+  UsbEndpoints endpoints() const override { return eps_; }
 
  private:
   // A transfer in flight when the device goes away may end as an I/O error
@@ -58,27 +60,34 @@ class LibusbPort final : public UsbPort {
   libusb_context* ctx_;
   libusb_device_handle* h_;
   int iface_;
-  uint8_t ep_out_;
+  UsbEndpoints eps_;
 };
 
-// The first bulk OUT endpoint of `iface` (alternate setting 0) in the active configuration, 0 if none.
-uint8_t first_bulk_out(libusb_device_handle* h, int iface) {
+// The endpoints of `iface` (alternate setting 0) in the active configuration.
+UsbEndpoints describe_endpoints(libusb_device_handle* h, int iface) {
+  UsbEndpoints out;
   libusb_config_descriptor* cfg = nullptr;
-  if (libusb_get_active_config_descriptor(libusb_get_device(h), &cfg) != 0) return 0;
-  uint8_t ep = 0;
-  for (int i = 0; i < cfg->bNumInterfaces && ep == 0; ++i) {
+  if (libusb_get_active_config_descriptor(libusb_get_device(h), &cfg) != 0) return out;
+  out.known = true;
+  static const char* const kType[] = {"control", "isochronous", "bulk", "interrupt"};
+  for (int i = 0; i < cfg->bNumInterfaces; ++i) {
     if (cfg->interface[i].num_altsetting < 1) continue;
     const libusb_interface_descriptor& alt = cfg->interface[i].altsetting[0];
     if (alt.bInterfaceNumber != iface) continue;
-    for (int e = 0; e < alt.bNumEndpoints && ep == 0; ++e) {
+    for (int e = 0; e < alt.bNumEndpoints; ++e) {
       const libusb_endpoint_descriptor& d = alt.endpoint[e];
-      if ((d.bEndpointAddress & LIBUSB_ENDPOINT_IN) == 0 &&
-          (d.bmAttributes & LIBUSB_TRANSFER_TYPE_MASK) == LIBUSB_TRANSFER_TYPE_BULK)
-        ep = d.bEndpointAddress;
+      const bool in = (d.bEndpointAddress & LIBUSB_ENDPOINT_IN) != 0;
+      const int type = d.bmAttributes & LIBUSB_TRANSFER_TYPE_MASK;
+      uint8_t& first = in ? out.bulk_in : out.bulk_out;
+      if (type == LIBUSB_TRANSFER_TYPE_BULK && first == 0) first = d.bEndpointAddress;
+      char one[40];
+      std::snprintf(one, sizeof one, "%s0x%02x %s %s", out.summary.empty() ? "" : ", ", d.bEndpointAddress,
+                    kType[type], in ? "IN" : "OUT");
+      out.summary += one;
     }
   }
   libusb_free_config_descriptor(cfg);
-  return ep;
+  return out;
 }
 
 class LibusbOpener final : public UsbOpener {
@@ -119,7 +128,7 @@ class LibusbOpener final : public UsbOpener {
     rc = libusb_claim_interface(found, m.interface);
     if (rc != 0) { libusb_close(found); libusb_exit(ctx); *error = rc; return nullptr; }
     *error = kUsbOk;
-    return std::make_unique<LibusbPort>(ctx, found, m.interface, first_bulk_out(found, m.interface));
+    return std::make_unique<LibusbPort>(ctx, found, m.interface, describe_endpoints(found, m.interface));
   }
 };
 

@@ -18,6 +18,14 @@ const char* usb_error_name(int e) {
   }
 }
 
+std::string usb_missing_bulk(const UsbEndpoints& e, bool need_in, bool need_out) {
+  if (!e.known) return "";
+  const bool no_in = need_in && e.bulk_in == 0, no_out = need_out && e.bulk_out == 0;
+  if (!no_in && !no_out) return "";
+  return std::string("the interface has no bulk ") + (no_in && no_out ? "IN or OUT" : no_in ? "IN" : "OUT") +
+         " endpoint (its endpoints: " + (e.summary.empty() ? "none" : e.summary) + ")";
+}
+
 display::BusStatus usb_error_status(int e) {
   using display::BusStatus;
   switch (e) {

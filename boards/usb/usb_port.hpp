@@ -36,6 +36,16 @@ constexpr uint8_t kUsbTypeVendor = 0x40;
 constexpr uint8_t kUsbRecipDevice = 0x00;
 constexpr uint8_t kUsbRecipInterface = 0x01;
 
+// Alternate setting 0 of the claimed interface, as its descriptor lists it.
+struct UsbEndpoints {
+  bool known = false;                 // false: a simulator (no descriptor)
+  uint8_t bulk_out = 0, bulk_in = 0;  // the first bulk endpoint each way, 0 = none
+  std::string summary;                // every endpoint, e.g. "0x81 bulk IN, 0x02 interrupt OUT"
+};
+// Empty when the endpoints are not known or include a bulk endpoint in each
+// direction asked for; else what is missing and what the interface has.
+std::string usb_missing_bulk(const UsbEndpoints& e, bool need_in, bool need_out);
+
 class UsbPort {
  public:
   virtual ~UsbPort() = default;
@@ -49,10 +59,12 @@ class UsbPort {
   virtual int bulk_in(uint8_t endpoint, uint8_t* data, int length, int* transferred,
                       unsigned timeout_ms) = 0;
   virtual uint16_t interface_number() const { return 0; }
-  // The claimed interface's first bulk OUT endpoint as its descriptor gives
-  // it, 0 when unknown (simulators): protocols then use their default. A
-  // gadget's endpoint numbers are the UDC's choice (dummy_hcd: 0x02).
-  virtual uint8_t bulk_out_endpoint() const { return 0; }
+  // The claimed interface's endpoints as its descriptor gives them; not known
+  // for simulators, and protocols then use their default endpoints. A
+  // gadget's endpoint numbers are the UDC's choice (dummy_hcd: 0x81, 0x02).
+  virtual UsbEndpoints endpoints() const { return {}; }
+  // The first bulk OUT endpoint, 0 when not known.
+  uint8_t bulk_out_endpoint() const { return endpoints().bulk_out; }
 };
 
 struct UsbMatch {
