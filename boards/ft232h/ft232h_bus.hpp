@@ -1,7 +1,9 @@
 // boards/ft232h/ft232h_bus.hpp - display::Bus over an FT232H in MPSSE mode.
 //
-// Owns: bring-up of the MPSSE (reset, bitmode, latency, purge, bad-command
-// sync, clock divisor, pin directions), the encoding of the panel's D/C +
+// Owns: the check that the interface has a bulk endpoint each way (used as
+// the descriptor gives them; 0x81 / 0x02 when the port cannot say), bring-up
+// of the MPSSE (reset, bitmode, latency, purge, bad-command sync, clock
+// divisor, pin directions), the encoding of the panel's D/C +
 // byte stream into MPSSE commands (D/C, reset and backlight as GPIO writes,
 // data as mode-0 "bytes out" commands, consecutive data merged into one
 // command of up to 64 KiB), batching into large bulk writes, and recovery:

@@ -1,5 +1,6 @@
 // The libusb-1.0 implementation of the USB seam. Exercised against a real
-// USB stack by driver.gud_dummy_hcd (boards/usb/vm/: a FunctionFS gadget on
+// USB stack by driver.gud_dummy_hcd, driver.ft232h_dummy_hcd and
+// driver.usb_faults_dummy_hcd (boards/usb/vm/: FunctionFS gadgets on
 // dummy_hcd inside a Debian kernel under QEMU); the other tests use simulators.
 #include <libusb-1.0/libusb.h>
 

@@ -11,6 +11,7 @@
 #include "fixel_catch.hpp"
 #include "ft232h/ft232h_bus.hpp"
 #include "ft232h/mpsse.hpp"
+#include "usb/fault_port.hpp"
 #include "usb_sim_ports.hpp"
 
 using namespace fixel;
@@ -155,6 +156,26 @@ TEST_CASE("FT232H faults give a clear status and never corrupt the next frame", 
       CHECK(panel.last_status() == BusStatus::ok);
       CHECK(mismatches(rig.panel, b, 0) == 0);
     }
+  }
+  SECTION("an interface without both bulk endpoints is refused, naming what it has") {
+    struct WrongEndpoints final : UsbPort {
+      int control(uint8_t, uint8_t, uint16_t, uint16_t, uint8_t*, uint16_t, unsigned) override { return 0; }
+      int bulk_out(uint8_t, const uint8_t*, int, int*, unsigned) override { return kUsbIo; }
+      int bulk_in(uint8_t, uint8_t*, int, int*, unsigned) override { return kUsbIo; }
+      UsbEndpoints endpoints() const override { return {true, 0, 0x81, "0x81 bulk IN, 0x02 interrupt OUT"}; }
+    } wrong;
+    struct Opener final : UsbOpener {
+      explicit Opener(UsbPort& p) : p_(p) {}
+      std::unique_ptr<UsbPort> open(const UsbMatch&, int* err) override { *err = kUsbOk; return std::make_unique<FaultPort>(p_); }
+      UsbPort& p_;
+    } op(wrong);
+    VirtualClock clock;
+    Ft232hBus bus(op, clock, Ft232hConfig{});
+    CHECK(bus.open() == BusStatus::protocol);
+    CHECK(bus.last_error() == "FT232H: the interface has no bulk OUT endpoint (its endpoints: 0x81 bulk IN, 0x02 interrupt OUT)");
+    CHECK(usb_missing_bulk({true, 0x02, 0, ""}, true, true) == "the interface has no bulk IN endpoint (its endpoints: none)");
+    CHECK(usb_missing_bulk({true, 0, 0, ""}, true, true).find("no bulk IN or OUT endpoint") != std::string::npos);
+    CHECK(usb_missing_bulk({}, true, true).empty());  // a simulator: not known, the defaults apply
   }
   SECTION("a device that is not an MPSSE bridge fails the sync") {
     struct Mute final : UsbPort {
