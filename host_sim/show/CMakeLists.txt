@@ -53,6 +53,6 @@ if(FIXEL_WITH_LIBUSB AND TARGET fixel-gud-vm-host)
                      $<TARGET_FILE:fixel-ffs-ft232h-device> $<TARGET_FILE:fixel-ft232h-vm-host>
                      ${CMAKE_BINARY_DIR}/usb-faults-qemu)
     set_tests_properties(driver.gud_dummy_hcd driver.ft232h_dummy_hcd driver.usb_faults_dummy_hcd PROPERTIES
-                         LABELS driver SKIP_RETURN_CODE 77 TIMEOUT 240)
+                         LABELS driver SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK usb_qemu_kernel)
   endif()
 endif()

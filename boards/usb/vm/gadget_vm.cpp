@@ -65,7 +65,11 @@ int prepare_guest(const fs::path& work, const GuestPrograms& progs, const std::v
   }
   std::string why;
   Kernel k;
-  if (!kernel(work / "kernel", {"dummy_hcd", "usb_f_fs"}, &k, &why)) return skip("no Debian kernel: " + why);
+  fs::create_directories(work);
+  // One kernel cache beside the work directories serves every USB test
+  // (CTest's RESOURCE_LOCK usb_qemu_kernel keeps them from fetching at once).
+  if (!kernel(work.parent_path() / "usb-qemu-kernel", {"dummy_hcd", "usb_f_fs"}, &k, &why))
+    return skip("no Debian kernel: " + why);
   // libusb-1.0.a needs libudev, which Debian ships only shared: the host
   // programs are dynamic and take their libraries and loader along.
   std::vector<std::pair<fs::path, std::string>> files;

@@ -35,7 +35,8 @@ struct GuestPrograms {
   std::vector<std::filesystem::path> hosts;    // dynamic, with what ldd lists
 };
 
-// Builds `work`/initrd.cpio for the cases; returns -1 when ready, else the
+// Builds `work`/initrd.cpio for the cases (the kernel is cached in
+// `work`/../usb-qemu-kernel, shared by the USB tests); returns -1 when ready, else the
 // test's exit code (qemu_vm::skip or fail, with the reason printed).
 int prepare_guest(const std::filesystem::path& work, const GuestPrograms& progs, const std::vector<GadgetCase>& cases,
                   std::string* vmlinuz);

@@ -43,18 +43,20 @@ struct Expect {
   long long max_ms;       // of the failing stage
 };
 
-// GUD and FT232H transfer timeouts are 1000 ms (GudConfig, Ft232hConfig).
+// GUD and FT232H transfer timeouts are 1000 ms (GudConfig, Ft232hConfig): a
+// timeout case takes that, the others about 100 ms on an idle machine; the
+// bounds leave room for a loaded one (up to 600 ms seen) and still catch a hang.
 const Expect kCases[] = {
-    {"gud", "stall", "stall-request=1", "init", BusStatus::protocol, "GET_DESCRIPTOR: pipe error", 1000},
+    {"gud", "stall", "stall-request=1", "init", BusStatus::protocol, "GET_DESCRIPTOR: pipe error", 2000},
     {"gud", "halt", "halt=200000", "frame", BusStatus::protocol, "pipe error", 2000},
-    {"gud", "timeout", "stop=200000", "frame", BusStatus::timeout, "timed out", 2500},
-    {"gud", "nobulkout", "no-bulk-out", "init", BusStatus::protocol, "no bulk OUT endpoint (its endpoints: none)", 1000},
-    {"gud", "intout", "interrupt-out", "init", BusStatus::protocol, "interrupt OUT", 1000},
-    {"ft232h", "stall", "stall-request=11", "open", BusStatus::protocol, "bitmode reset: pipe error", 1000},
+    {"gud", "timeout", "stop=200000", "frame", BusStatus::timeout, "timed out", 3000},
+    {"gud", "nobulkout", "no-bulk-out", "init", BusStatus::protocol, "no bulk OUT endpoint (its endpoints: none)", 2000},
+    {"gud", "intout", "interrupt-out", "init", BusStatus::protocol, "interrupt OUT", 2000},
+    {"ft232h", "stall", "stall-request=11", "open", BusStatus::protocol, "bitmode reset: pipe error", 2000},
     {"ft232h", "halt", "halt=60000", "frame", BusStatus::protocol, "bulk write: pipe error", 2000},
-    {"ft232h", "timeout", "stop=60000", "frame", BusStatus::timeout, "bulk write: operation timed out", 2500},
-    {"ft232h", "nobulkout", "no-bulk-out", "open", BusStatus::protocol, "no bulk OUT endpoint (its endpoints: 0x81 bulk IN)", 1000},
-    {"ft232h", "intout", "interrupt-out", "open", BusStatus::protocol, "interrupt OUT", 1000},
+    {"ft232h", "timeout", "stop=60000", "frame", BusStatus::timeout, "bulk write: operation timed out", 3000},
+    {"ft232h", "nobulkout", "no-bulk-out", "open", BusStatus::protocol, "no bulk OUT endpoint (its endpoints: 0x81 bulk IN)", 2000},
+    {"ft232h", "intout", "interrupt-out", "open", BusStatus::protocol, "interrupt OUT", 2000},
 };
 
 boards::vm::GadgetCase gadget(const Expect& e) {
