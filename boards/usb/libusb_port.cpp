@@ -31,11 +31,11 @@ class LibusbPort final : public UsbPort {
   }
   int bulk_out(uint8_t ep, const uint8_t* data, int len, int* transferred, unsigned timeout_ms) override {
     // libusb's signature is not const-correct; it does not write to OUT buffers.
-    return gone_or(libusb_bulk_transfer(h_, ep, const_cast<uint8_t*>(data), len, transferred, timeout_ms));
+    return cleared(ep, gone_or(libusb_bulk_transfer(h_, ep, const_cast<uint8_t*>(data), len, transferred, timeout_ms)));
   }
   int bulk_in(uint8_t ep, uint8_t* data, int len, int* transferred, unsigned timeout_ms) override {
-    return gone_or(libusb_bulk_transfer(h_, static_cast<uint8_t>(ep | LIBUSB_ENDPOINT_IN), data, len, transferred,
-                                        timeout_ms));
+    const uint8_t in = static_cast<uint8_t>(ep | LIBUSB_ENDPOINT_IN);
+    return cleared(in, gone_or(libusb_bulk_transfer(h_, in, data, len, transferred, timeout_ms)));
   }
   uint16_t interface_number() const override { return static_cast<uint16_t>(iface_); }
   UsbEndpoints endpoints() const override { return eps_; }
@@ -56,6 +56,13 @@ class LibusbPort final : public UsbPort {
       if (probe >= 0) return rc;  // still there: a real I/O error
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+    return rc;
+  }
+  // A halted bulk endpoint stays halted until the host clears it: the error
+  // is reported, and the halt cleared so that the transport's recovery (a
+  // resync, the next frame) can use the endpoint again.
+  int cleared(uint8_t ep, int rc) {
+    if (rc == LIBUSB_ERROR_PIPE) libusb_clear_halt(h_, ep);
     return rc;
   }
   libusb_context* ctx_;

@@ -18,7 +18,8 @@
 //   FIXEL-FT232H-FAULT ms=<ms>; frame=<status>; reopen=<status>; <error text>
 // With --fault <case> (driver.usb_faults_dummy_hcd) it opens, inits the panel
 // and renders one frame and reports where and how that failed:
-//   FIXEL-USB-FAULT ft232h:<case> ms=<ms of the failing stage>; stage=...; status=...; <error text>
+//   FIXEL-USB-FAULT ft232h:<case> ms=<ms of the failing stage>; stage=...; status=...; next=<status>; <error text>
+// where next is how a second frame after clear_status() ended.
 //   usage: fixel-ft232h-vm-host <glass-file> [--then-unplugged | --fault <case>]
 #include <chrono>
 #include <cstdio>
@@ -64,7 +65,14 @@ int fault_case(boards::Ft232hBus& bus, display::DcsPanel& panel, const std::stri
   if (st != BusStatus::ok) return boards::vm::report_fault(id, ms_since(t0), "init", st, bus.last_error()), 0;
   t0 = std::chrono::steady_clock::now();
   st = frame_status(boards::fbscene::render(panel, panel.format(), nullptr), panel);
-  boards::vm::report_fault(id, ms_since(t0), st == BusStatus::ok ? "none" : "frame", st, bus.last_error());
+  const long long ms = ms_since(t0);
+  const std::string why = bus.last_error();
+  // The transport's recovery: the next frame after clear_status() (a resync) must be whole,
+  // unless the device keeps the fault up.
+  bus.clear_status();
+  const BusStatus next = frame_status(boards::fbscene::render(panel, panel.format(), nullptr), panel);
+  boards::vm::report_fault(id, ms, st == BusStatus::ok ? "none" : "frame", st,
+                           std::string("next=") + display::bus_status_name(next) + "; " + why);
   return 0;
 }
 

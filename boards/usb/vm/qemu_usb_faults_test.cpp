@@ -12,6 +12,9 @@
 //   timeout        the device stops reading bulk OUT mid-frame
 //   no-bulk-out    the interface has no bulk OUT endpoint
 //   interrupt-out  the OUT endpoint is an interrupt endpoint
+// For FT232H a second frame follows (after clear_status(): the MPSSE
+// resync): whole after the halt (the libusb port cleared it), timing out
+// again while the device still does not read.
 // (the unplug is in driver.gud_dummy_hcd and driver.ft232h_dummy_hcd). Each
 // must fail at the stage and with the status and error text below, within
 // its time bound: no hang, no misleading error.
@@ -41,22 +44,23 @@ struct Expect {
   BusStatus status;
   const char* text;       // in the error text
   long long max_ms;       // of the failing stage
+  const char* next;       // FT232H: how the frame after clear_status() ends ("" = not checked)
 };
 
 // GUD and FT232H transfer timeouts are 1000 ms (GudConfig, Ft232hConfig): a
 // timeout case takes that, the others about 100 ms on an idle machine; the
 // bounds leave room for a loaded one (up to 600 ms seen) and still catch a hang.
 const Expect kCases[] = {
-    {"gud", "stall", "stall-request=1", "init", BusStatus::protocol, "GET_DESCRIPTOR: pipe error", 2000},
-    {"gud", "halt", "halt=200000", "frame", BusStatus::protocol, "pipe error", 2000},
-    {"gud", "timeout", "stop=200000", "frame", BusStatus::timeout, "timed out", 3000},
-    {"gud", "nobulkout", "no-bulk-out", "init", BusStatus::protocol, "no bulk OUT endpoint (its endpoints: none)", 2000},
-    {"gud", "intout", "interrupt-out", "init", BusStatus::protocol, "interrupt OUT", 2000},
-    {"ft232h", "stall", "stall-request=11", "open", BusStatus::protocol, "bitmode reset: pipe error", 2000},
-    {"ft232h", "halt", "halt=60000", "frame", BusStatus::protocol, "bulk write: pipe error", 2000},
-    {"ft232h", "timeout", "stop=60000", "frame", BusStatus::timeout, "bulk write: operation timed out", 3000},
-    {"ft232h", "nobulkout", "no-bulk-out", "open", BusStatus::protocol, "no bulk OUT endpoint (its endpoints: 0x81 bulk IN)", 2000},
-    {"ft232h", "intout", "interrupt-out", "open", BusStatus::protocol, "interrupt OUT", 2000},
+    {"gud", "stall", "stall-request=1", "init", BusStatus::protocol, "GET_DESCRIPTOR: pipe error", 2000, ""},
+    {"gud", "halt", "halt=200000", "frame", BusStatus::protocol, "pipe error", 2000, ""},
+    {"gud", "timeout", "stop=200000", "frame", BusStatus::timeout, "timed out", 3000, ""},
+    {"gud", "nobulkout", "no-bulk-out", "init", BusStatus::protocol, "no bulk OUT endpoint (its endpoints: none)", 2000, ""},
+    {"gud", "intout", "interrupt-out", "init", BusStatus::protocol, "interrupt OUT", 2000, ""},
+    {"ft232h", "stall", "stall-request=11", "open", BusStatus::protocol, "bitmode reset: pipe error", 2000, ""},
+    {"ft232h", "halt", "halt=60000", "frame", BusStatus::protocol, "bulk write: pipe error", 2000, "ok"},
+    {"ft232h", "timeout", "stop=60000", "frame", BusStatus::timeout, "bulk write: operation timed out", 3000, "timeout"},
+    {"ft232h", "nobulkout", "no-bulk-out", "open", BusStatus::protocol, "no bulk OUT endpoint (its endpoints: 0x81 bulk IN)", 2000, ""},
+    {"ft232h", "intout", "interrupt-out", "open", BusStatus::protocol, "interrupt OUT", 2000, ""},
 };
 
 boards::vm::GadgetCase gadget(const Expect& e) {
@@ -108,6 +112,8 @@ int main(int argc, char** argv) {
     else if (got.find(want_stage) == std::string::npos) why = "expected " + want_stage;
     else if (got.find(e.text) == std::string::npos) why = std::string("expected the error to say '") + e.text + "'";
     else if (ms > e.max_ms) why = "took longer than " + std::to_string(e.max_ms) + " ms";
+    else if (*e.next && got.find(std::string("next=") + e.next + ";") == std::string::npos)
+      why = std::string("expected the next frame to end ") + e.next;
     std::printf("%-8s %-16s %s%s%s\n", why.empty() ? "ok" : "WRONG", id.c_str(), got.empty() ? "-" : got.c_str() + id.size() + 1,
                 why.empty() ? "" : "  <- ", why.c_str());
     failed += !why.empty();
