@@ -1,7 +1,9 @@
 // boards/ft232h/ft232h_bus.hpp - display::Bus over an FT232H in MPSSE mode.
 //
-// Owns: bring-up of the MPSSE (reset, bitmode, latency, purge, bad-command
-// sync, clock divisor, pin directions), the encoding of the panel's D/C +
+// Owns: the check that the interface has a bulk endpoint each way (used as
+// the descriptor gives them; 0x81 / 0x02 when the port cannot say), bring-up
+// of the MPSSE (reset, bitmode, latency, purge, bad-command sync, clock
+// divisor, pin directions), the encoding of the panel's D/C +
 // byte stream into MPSSE commands (D/C, reset and backlight as GPIO writes,
 // data as mode-0 "bytes out" commands, consecutive data merged into one
 // command of up to 64 KiB), batching into large bulk writes, and recovery:
@@ -72,6 +74,7 @@ class Ft232hBus final : public display::Bus {
   std::unique_ptr<UsbPort> port_;
   std::vector<uint8_t> buf_;
   size_t open_cmd_ = SIZE_MAX;  // offset of the 0x11 command still being extended
+  uint8_t ep_out_ = 0, ep_in_ = 0;  // the interface's bulk endpoints
   uint16_t value_ = 0, dir_ = 0;
   display::BusStatus status_ = display::BusStatus::absent;
   bool needs_resync_ = false, reconnected_ = false;
