@@ -4,7 +4,8 @@
 # The others are projects of their own, as a user's would be, built by their tests:
 #   consumers/, m4f-baremetal/  tests/packaging (add_subdirectory, FetchContent,
 #                               find_package, pkg-config, a hard-float M4F image on QEMU)
-#   pico/                       tests/rp2040 (Pico SDK build, run on rp2040js)
+#   pico/                       tests/rp2040 (Pico SDK build, run on rp2040js); its user code
+#                               (pico/src) is held to 40 lines by examples.pico_user_code_lines
 add_executable(fixel_quickstart quickstart/quickstart.cpp)
 target_link_libraries(fixel_quickstart PRIVATE fixel::core)
 target_compile_options(fixel_quickstart PRIVATE ${FIXEL_HOST_FLAGS} -Wconversion)
@@ -26,5 +27,8 @@ add_test(NAME examples.rotate_obj
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:fixel_rotate_obj>
           -DSCENE=${PROJECT_SOURCE_DIR}/host_sim/scenes/obj-model.json -DOUT=${_out}/rotate
           -P ${_ex}/check-rotate.cmake)
+add_test(NAME examples.pico_user_code_lines
+  COMMAND ${CMAKE_COMMAND} -DDIR=${_ex}/pico/src -DMAX=40 -P ${_ex}/check-pico-lines.cmake)
 set_tests_properties(examples.quickstart examples.readme_quickstart_is_the_file examples.rotate_obj
+                     examples.pico_user_code_lines
                      PROPERTIES LABELS examples TIMEOUT 120)

@@ -1,4 +1,4 @@
-# RP2040 test (label rp2040): the Pico example (examples/pico) built against the Pico SDK,
+# RP2040 tests (label rp2040): the Pico example (examples/pico) built against the Pico SDK,
 # run under the rp2040js emulator, its SPI bytes replayed into fixel's ST7789 simulator
 # and compared with the host render (run-test.sh says how). Not run (exit 77, CTest
 # SKIP_RETURN_CODE) where the SDK, the boot ROM, the ARM compiler, node or npm is missing.
@@ -36,7 +36,7 @@ add_custom_command(OUTPUT ${_gen}/scene_pico.hpp
   VERBATIM)
 add_executable(rp2040_check rp2040_check.cpp ${_gen}/scene_pico.hpp)
 target_compile_options(rp2040_check PRIVATE ${FIXEL_HOST_FLAGS})
-target_include_directories(rp2040_check PRIVATE ${_gen} ${PROJECT_SOURCE_DIR}/examples/pico/src
+target_include_directories(rp2040_check PRIVATE ${_gen} ${PROJECT_SOURCE_DIR}/examples/pico/src ${PROJECT_SOURCE_DIR}/boards/pico/include
                            ${PROJECT_SOURCE_DIR}/firmware/common)
 target_link_libraries(rp2040_check PRIVATE fixel::core fixel::fixel_devsim)
 
@@ -45,4 +45,6 @@ add_test(NAME rp2040.pico_spin_st7789
                  "${PICO_SDK_PATH}" "${FIXEL_RP2040_BOOTROM}" $<TARGET_FILE:fixel-scenegen>
                  $<TARGET_FILE:rp2040_check> ${FIXEL_RP2040_FRAMES} "${CMAKE_GENERATOR}")
 # The first run compiles the SDK (about 1.5 min on 2 cores); later runs only emulate.
-set_tests_properties(rp2040.pico_spin_st7789 PROPERTIES LABELS rp2040 TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(rp2040.pico_spin_st7789 PROPERTIES LABELS rp2040 TIMEOUT 600 SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK rp2040_work)
+

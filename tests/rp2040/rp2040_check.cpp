@@ -98,9 +98,9 @@ std::vector<DeviceStats> read_stats(const std::string& path) {
 // rotation_x / rotation_y at each of the 12 steps within transform.hpp's 2^-16.
 int check_rotations() {
   int bad = 0;
-  for (uint32_t k = 0; k < fixel_pico::kSpinSteps; ++k) {
-    const double a = 2 * 3.14159265358979323846 * k / fixel_pico::kSpinSteps, c = std::cos(a), s = std::sin(a);
-    const auto rx = fixel::rotation_x(fixel_pico::spin_angle(k)), ry = fixel::rotation_y(fixel_pico::spin_angle(k));
+  for (uint32_t k = 0; k < spin::kSteps; ++k) {
+    const double a = 2 * 3.14159265358979323846 * k / spin::kSteps, c = std::cos(a), s = std::sin(a);
+    const auto rx = fixel::rotation_x(spin::angle(k)), ry = fixel::rotation_y(spin::angle(k));
     const double want_x[3][3] = {{1, 0, 0}, {0, c, -s}, {0, s, c}}, want_y[3][3] = {{c, 0, s}, {0, 1, 0}, {-s, 0, c}};
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
@@ -143,17 +143,17 @@ int main(int argc, char** argv) {
     ++failures;
   }
 
-  const auto limits = fixel_pico::limits();
+  const auto limits = spin::limits();
   std::vector<uint8_t> arena(fixel::Renderer::arena_bytes(limits));
   fixel::Renderer renderer(limits, arena.data(), arena.size());
-  const auto target = fixel_pico::target();
+  const auto target = spin::target();
   std::vector<uint8_t> pixels(size_t{target.width} * target.height * 2);
   fixel::FramebufferSink fb(pixels.data(), target.width, target.height, target.format, size_t{target.width} * 2);
-  fixel_pico::SpinFrame frame;
+  spin::Frame frame;
   for (int k = 0; k < a.frames; ++k) {
-    fixel_pico::make_frame(static_cast<uint32_t>(k), frame);
+    const fixel::Scene& scene = frame.turn(spin::S::kScene, spin::turn(static_cast<uint32_t>(k)));
     fixel::RenderStats st;
-    if (!renderer.render(frame.scene, target, fb, &st)) {
+    if (!renderer.render(scene, target, fb, &st)) {
       std::printf("FAIL frame %d: the host render failed\n", k);
       return 1;
     }

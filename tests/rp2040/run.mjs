@@ -16,13 +16,9 @@
 // from the frame pin's rise to its fall; of those, the cycles the wait pin was high: the
 // CPU waiting for the link or a free line buffer) and a summary. Exit: 0 done, 1 the firmware failed, ran past
 // its cycle budget or waited more than --max-wait-percent of its frames, 2 bad arguments or files.
-import { readFileSync, writeFileSync } from 'node:fs';
-import { ConsoleLogger, GPIOPinState, LogLevel, RP2040 } from 'rp2040js';
-
-function fail(code, msg) {
-  console.error(`run.mjs: ${msg}`);
-  process.exit(code);
-}
+import { writeFileSync } from 'node:fs';
+import { GPIOPinState } from 'rp2040js';
+import { fail, makeRp2040, onUartLines, runUntil } from './rp2040_emu.mjs';
 
 function parseArgs(argv) {
   const a = { frames: 3, maxCycles: 2e9 };
@@ -45,24 +41,8 @@ function parseArgs(argv) {
   return a;
 }
 
-function readFile(path, what) {
-  try {
-    return readFileSync(path);
-  } catch (e) {
-    fail(2, `${what} ${path}: ${e.message}`);
-  }
-}
-
 const args = parseArgs(process.argv.slice(2));
-const rom = readFile(args.bootrom, '--bootrom');
-if (rom.length !== 16384) fail(2, `--bootrom ${args.bootrom}: ${rom.length} bytes, expected 16384`);
-const image = readFile(args.image, '--image');
-
-const mcu = new RP2040();
-mcu.logger = new ConsoleLogger(LogLevel.Error); // not the core's note on every SEV
-mcu.loadBootrom(new Uint32Array(rom.buffer, rom.byteOffset, rom.length / 4));
-mcu.flash.set(image, 0);
-mcu.core.PC = 0x10000000;
+const mcu = makeRp2040(args.bootrom, args.image);
 const { clock, core } = mcu;
 
 // The log, as a list of chunks; a byte run is closed when D/C changes or the link idles.
@@ -87,9 +67,8 @@ function event(kind) {
   chunks.push(head);
 }
 
-// Pins come from the firmware's first UART line (examples/pico/src/board.hpp).
+// Pins come from the firmware's first UART line (boards/pico: fixel::pico::Pins).
 let pins = null;
-let uartLine = '';
 let failure = null;
 const framesDone = [];
 const statsLines = [];
@@ -129,19 +108,13 @@ function onPins(line) {
   });
 }
 
-mcu.uart[0].onByte = (b) => {
-  if (b !== 10) {
-    if (b !== 13) uartLine += String.fromCharCode(b);
-    return;
-  }
-  const line = uartLine;
-  uartLine = '';
+onUartLines(mcu, (line) => {
   console.log(`uart: ${line}`);
   uartLines.push(line);
   if (line.startsWith('FIXEL PICO pins ')) onPins(line);
   else if (line.startsWith('FIXEL PICO frame=')) statsLines.push(line);
   else if (line.startsWith('FIXEL PICO halt')) failure = `firmware halted: ${line}`;
-};
+});
 
 mcu.spi[0].onTransmit = (value) => {
   if (!pins) {
@@ -167,27 +140,10 @@ mcu.spi[0].onTransmit = (value) => {
 };
 const spiAlarm = clock.createAlarm(() => mcu.spi[0].completeTransmit(0));
 
-// The run loop: one instruction at a time, the clock advanced by its cycles at clk_sys
-// (which follows the firmware's PLL set-up); WFE/WFI skip to the next timer/SPI event.
 const t0 = Date.now();
-while (!failure) {
-  if (framesDone.length >= args.frames && statsLines.length >= args.frames) break;
-  if (core.cycles > args.maxCycles) {
-    failure = `no ${args.frames} frames within ${args.maxCycles} cycles (${framesDone.length} done)`;
-    break;
-  }
-  if (core.waiting) {
-    const dt = clock.nanosToNextAlarm;
-    if (dt <= 0) {
-      failure = `core waits for an event that is never scheduled (PC 0x${core.PC.toString(16)})`;
-      break;
-    }
-    clock.tick(dt);
-  } else {
-    const cycles = core.executeInstruction();
-    clock.tick((cycles * 1e9) / mcu.clkSys);
-  }
-}
+const stopped = runUntil(mcu, () => failure || (framesDone.length >= args.frames && statsLines.length >= args.frames),
+  args.maxCycles);
+if (stopped && !failure) failure = `${stopped} (${framesDone.length} of ${args.frames} frames done)`;
 closeRun();
 writeFileSync(args.log, Buffer.concat(chunks));
 writeFileSync(args.uart, uartLines.map((l) => `${l}\n`).join(''));

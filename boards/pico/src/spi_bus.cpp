@@ -1,20 +1,19 @@
-#include "pico_spi_bus.hpp"
+#include "fixel/pico/spi_bus.hpp"
 
-#include "board.hpp"
-#include "hardware/dma.h"
-#include "hardware/gpio.h"
-#include "hardware/irq.h"
-#include "hardware/spi.h"
-#include "hardware/sync.h"
-#include "pico/time.h"
+#include <hardware/dma.h>
+#include <hardware/gpio.h>
+#include <hardware/irq.h>
+#include <hardware/spi.h>
+#include <hardware/sync.h>
+#include <pico/time.h>
 
-namespace fixel_pico {
+namespace fixel::pico {
 
 using fixel::display::Dc;
 using fixel::display::Rate;
 
 namespace {
-PicoSpiBus* g_bus = nullptr;  // the one bus the DMA interrupt reports to
+SpiBus* g_bus = nullptr;  // the one bus the DMA interrupt reports to
 
 void dma_irq0() { g_bus->on_dma_done(); }
 
@@ -24,24 +23,27 @@ void output_pin(unsigned pin, bool level) {
   gpio_set_dir(pin, GPIO_OUT);
 }
 
-// The wait pin is high while the CPU waits for the link (board.hpp).
+// The wait pin is high while the CPU waits for the link (pins.hpp).
 struct Waiting {
-  Waiting() { gpio_put(board::kWaitPin, true); }
-  ~Waiting() { gpio_put(board::kWaitPin, false); }
+  explicit Waiting(uint32_t mask) : mask_(mask) { gpio_set_mask(mask_); }
+  ~Waiting() { gpio_clr_mask(mask_); }
+  uint32_t mask_;
 };
 }  // namespace
 
-uint32_t PicoSpiBus::begin(uint32_t spi_hz) {
+uint32_t SpiBus::begin(const Pins& pins, uint32_t spi_hz) {
+  pins_ = pins;
+  wait_mask_ = 1u << pins.wait;
   const uint32_t actual = spi_init(spi0, spi_hz);
   // Mode 3 works with and without a CS pin on the module (CS is held low here).
   spi_set_format(spi0, 8, SPI_CPOL_1, SPI_CPHA_1, SPI_MSB_FIRST);
-  gpio_set_function(board::kSpiSck, GPIO_FUNC_SPI);
-  gpio_set_function(board::kSpiTx, GPIO_FUNC_SPI);
-  output_pin(board::kCs, false);
-  output_pin(board::kDc, false);
-  output_pin(board::kReset, true);
-  output_pin(board::kBacklight, false);
-  output_pin(board::kWaitPin, false);
+  gpio_set_function(pins.sck, GPIO_FUNC_SPI);
+  gpio_set_function(pins.tx, GPIO_FUNC_SPI);
+  output_pin(pins.cs, false);
+  output_pin(pins.dc, false);
+  output_pin(pins.reset, true);
+  output_pin(pins.backlight, false);
+  output_pin(pins.wait, false);
   dc_data_ = false;
 
   channel_ = dma_claim_unused_channel(true);
@@ -60,12 +62,12 @@ uint32_t PicoSpiBus::begin(uint32_t spi_hz) {
   return actual;
 }
 
-void PicoSpiBus::start_head() {
+void SpiBus::start_head() {
   const Pending& p = queue_[head_];
   dma_channel_transfer_from_buffer_now(static_cast<uint>(channel_), p.bytes, p.n);
 }
 
-void PicoSpiBus::on_dma_done() {
+void SpiBus::on_dma_done() {
   dma_channel_acknowledge_irq0(static_cast<uint>(channel_));
   if (count_ == 0) return;
   write_done();  // the DMA has read the last byte: the buffer is the caller's again
@@ -74,7 +76,7 @@ void PicoSpiBus::on_dma_done() {
   if (count_ != 0) start_head();
 }
 
-void PicoSpiBus::begin_write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
+void SpiBus::begin_write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
   if (rate != Rate::pixel || dc != Dc::data || n == 0) {
     Bus::begin_write(dc, rate, bytes, n);  // blocking, then complete
     return;
@@ -84,7 +86,7 @@ void PicoSpiBus::begin_write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
     set_dc(Dc::data);
   }
   if (count_ == kQueue) {
-    Waiting w;
+    Waiting w(wait_mask_);
     while (count_ == kQueue) tight_loop_contents();
   }
   const uint32_t irq = save_and_disable_interrupts();
@@ -94,14 +96,14 @@ void PicoSpiBus::begin_write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
   restore_interrupts(irq);
 }
 
-void PicoSpiBus::wait(uint32_t ticket) {
+void SpiBus::wait(uint32_t ticket) {
   if (done(ticket)) return;
-  Waiting w;
+  Waiting w(wait_mask_);
   while (!done(ticket)) tight_loop_contents();
 }
 
-void PicoSpiBus::wait_idle() {
-  Waiting w;
+void SpiBus::wait_idle() {
+  Waiting w(wait_mask_);
   while (count_ != 0) tight_loop_contents();
   dma_channel_wait_for_finish_blocking(static_cast<uint>(channel_));
   while (spi_is_busy(spi0)) {
@@ -111,12 +113,12 @@ void PicoSpiBus::wait_idle() {
   spi_get_hw(spi0)->icr = SPI_SSPICR_RORIC_BITS;
 }
 
-void PicoSpiBus::set_dc(Dc dc) {
+void SpiBus::set_dc(Dc dc) {
   dc_data_ = dc == Dc::data;
-  gpio_put(board::kDc, dc_data_);
+  gpio_put(pins_.dc, dc_data_);
 }
 
-void PicoSpiBus::write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
+void SpiBus::write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
   if (n == 0) return;
   if (rate == Rate::pixel && dc == Dc::data) {
     wait(start_write(dc, rate, bytes, n));  // by DMA, from the caller's bytes, waited for
@@ -128,12 +130,12 @@ void PicoSpiBus::write(Dc dc, Rate rate, const uint8_t* bytes, size_t n) {
   spi_write_blocking(spi0, bytes, n);
 }
 
-void PicoSpiBus::set_reset(bool asserted) { gpio_put(board::kReset, !asserted); }
+void SpiBus::set_reset(bool asserted) { gpio_put(pins_.reset, !asserted); }
 
-void PicoSpiBus::set_backlight(bool on) { gpio_put(board::kBacklight, on); }
+void SpiBus::set_backlight(bool on) { gpio_put(pins_.backlight, on); }
 
-void PicoSpiBus::delay_us(uint32_t us) { sleep_us(us); }
+void SpiBus::delay_us(uint32_t us) { sleep_us(us); }
 
-void PicoSpiBus::flush() { wait_idle(); }
+void SpiBus::flush() { wait_idle(); }
 
-}  // namespace fixel_pico
+}  // namespace fixel::pico

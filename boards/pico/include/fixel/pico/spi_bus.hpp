@@ -7,17 +7,19 @@
 // the next queued one, so the renderer computes line N + 1 while line N is on the wire.
 // Blocking writes (Bus::write: commands, parameters, and pixels when the panel has no line
 // buffers) wait for the queue and the link to be idle (D/C may only change between bytes),
-// then go out and are waited for. The wait pin (board.hpp) is high while the CPU waits here,
-// so the emulator test can count the cycles spent waiting.
+// then go out and are waited for. The wait pin (pins.hpp) is high while the CPU waits here,
+// so the emulator test can count the cycles spent waiting. One bus per program (it owns
+// SPI0 and DMA_IRQ_0).
 #pragma once
 #include <stddef.h>
 #include <stdint.h>
 
 #include "fixel/display/bus.hpp"
+#include "fixel/pico/pins.hpp"
 
-namespace fixel_pico {
+namespace fixel::pico {
 
-class PicoSpiBus final : public fixel::display::Bus {
+class SpiBus final : public fixel::display::Bus {
  public:
   // Started writes the DMA queue holds (in flight + waiting); the panel has at most as many
   // in flight as it has line buffers, so a start_write rarely waits for room.
@@ -26,7 +28,7 @@ class PicoSpiBus final : public fixel::display::Bus {
   // Sets up SPI0 (mode 3, 8 bit, `spi_hz`), its pins, D/C, reset, backlight, CS, the wait
   // pin, a DMA channel and its completion interrupt (DMA_IRQ_0). Returns the SPI clock the
   // divider gave. Call once.
-  uint32_t begin(uint32_t spi_hz);
+  uint32_t begin(const Pins& pins, uint32_t spi_hz);
 
   void write(fixel::display::Dc dc, fixel::display::Rate rate, const uint8_t* bytes, size_t n) override;
   void set_reset(bool asserted) override;
@@ -56,7 +58,9 @@ class PicoSpiBus final : public fixel::display::Bus {
   volatile unsigned head_ = 0;   // the transfer running (or next to run); the IRQ advances it
   volatile unsigned count_ = 0;  // queued writes, the running one included
   int channel_ = -1;             // DMA channel
+  Pins pins_{};
+  uint32_t wait_mask_ = 0;  // the wait pin's bit in the SIO set/clear registers
   bool dc_data_ = false;         // current D/C level
 };
 
-}  // namespace fixel_pico
+}  // namespace fixel::pico

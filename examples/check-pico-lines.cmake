@@ -1,0 +1,20 @@
+# The Pico example's user code (every file in examples/pico/src: the program and its scene
+# animation; the board side is boards/pico's library) must stay within MAX lines, counted as
+# newlines, comments and blank lines included. Needs no SDK.
+file(GLOB files ${DIR}/*)
+if(NOT files)
+  message(FATAL_ERROR "${DIR}: no user code found")
+endif()
+set(total 0)
+foreach(f IN LISTS files)
+  file(READ ${f} text)
+  string(REGEX MATCHALL "\n" lines "${text}")
+  list(LENGTH lines n)
+  math(EXPR total "${total} + ${n}")
+  get_filename_component(name ${f} NAME)
+  message(STATUS "${name}: ${n} lines")
+endforeach()
+if(total GREATER ${MAX})
+  message(FATAL_ERROR "${DIR}: ${total} lines of user code, the Pico example promises at most ${MAX}")
+endif()
+message(STATUS "${DIR}: ${total} lines of user code (at most ${MAX})")
