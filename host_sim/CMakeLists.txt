@@ -30,6 +30,11 @@ endif()
 if(FIXEL_FIRMWARE AND TARGET fixel_host)
   target_compile_definitions(fixel_host PRIVATE FIXEL_FIRMWARE_BUILD_DIR="${CMAKE_BINARY_DIR}")
 endif()
+# ... and --cpu cortex-m0plus the rp2040 tests' emulator and Pico scene runner here
+# (tests/rp2040/estimate-test.sh sets them up).
+if(TARGET fixel_host)
+  target_compile_definitions(fixel_host PRIVATE FIXEL_RP2040_WORK_DIR="${CMAKE_BINARY_DIR}/tests/rp2040")
+endif()
 
 # Host tools that the firmware sub-builds need (scene -> const C++ data
 # generators) add themselves as dependencies of this target.

@@ -157,7 +157,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
   EstimateOptions eo;
   auto* estimate = app.add_subcommand(
-      "estimate", "run one frame on an emulated MCU core (QEMU -icount) and estimate its frame rate");
+      "estimate", "run one frame on an emulated MCU core (QEMU -icount; rp2040js cycles for cortex-m0plus) and estimate "
+      "its frame rate");
   estimate->add_option("--scene", eo.scene, "scene JSON file")->required();
   estimate->add_option("--cpu", eo.cpu, "core: " + estimate_cpu_list())->required();
   estimate->add_option("--mhz", eo.mhz, "core clock in MHz (default 133)");
@@ -165,10 +166,14 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   estimate->add_option("--format", fmt, "pixel format of the panel (default: the scene's)");
   estimate->add_option("--shading", sh, "override every object's shading: flat, gouraud, phong");
   estimate->add_option("--qemu", eo.qemu, "QEMU program (default qemu-system-arm / qemu-system-riscv32 on PATH)");
-  estimate->add_option("--firmware", eo.firmware, "scene runner ELF (default: this build tree's, for --cpu)");
+  estimate->add_option("--firmware", eo.firmware,
+                       "scene runner ELF, or .bin for cortex-m0plus (default: this build tree's, for --cpu)");
+  estimate->add_option("--rp2040-dir", eo.rp2040_dir,
+                       "cortex-m0plus: the rp2040 tests' work directory with emu/ and pico-runner/ "
+                       "(default: this build tree's tests/rp2040)");
   estimate->footer(
       "Exit codes: 0 estimated, 1 the emulated frame differs from the host's (or the run failed),\n"
-      "2 bad input, 3 frame incomplete, 4 QEMU or the scene runner image is missing.\n"
+      "2 bad input, 3 frame incomplete, 4 the emulator (QEMU; node, rp2040js) or the scene runner image is missing.\n"
       "Examples:\n"
       "  fixel-sim estimate --scene host_sim/scenes/s1-sphere.json --cpu cortex-m0plus --mhz 133 --bus-mhz 62.5\n"
       "  fixel-sim estimate --scene host_sim/scenes/default.json --cpu rv32imc --mhz 160 --bus-mhz 40");

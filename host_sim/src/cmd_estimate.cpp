@@ -17,6 +17,7 @@ int cmd_estimate(const EstimateOptions& o, std::ostream& out) {
   r.bus_mhz = o.bus_mhz;
   r.qemu = o.qemu;
   r.firmware = o.firmware;
+  r.rp2040_dir = o.rp2040_dir;
   LoadedScene ls = load_scene_and_meshes(o.scene);
   apply_overrides(ls, o);
   const auto cs = make_core_scene(ls, ls.scene.format);

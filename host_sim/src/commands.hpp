@@ -44,7 +44,7 @@ int cmd_bench(const BenchOptions& o, std::ostream& out, std::ostream& err);
 int cmd_accuracy(bool json, std::ostream& out);
 
 struct EstimateOptions : CommonOptions {
-  std::string scene, cpu, qemu, firmware;
+  std::string scene, cpu, qemu, firmware, rp2040_dir;
   double mhz = 133, bus_mhz = 62.5;
 };
 // Throws ToolMissing (src/estimate.hpp) when QEMU or the firmware image is missing and

@@ -14,6 +14,9 @@
 #ifndef FIXEL_FIRMWARE_BUILD_DIR
 #define FIXEL_FIRMWARE_BUILD_DIR ""
 #endif
+#ifndef FIXEL_RP2040_WORK_DIR
+#define FIXEL_RP2040_WORK_DIR ""
+#endif
 
 namespace fixel::host {
 namespace {
@@ -21,17 +24,18 @@ namespace {
 struct CpuRun {
   EstimateCpu cpu;
   const char* name;
-  const char* qemu;       // program
+  const char* qemu;       // program ("" = not QEMU: rp2040js)
   const char* machine;    // -M
   const char* extra;      // more QEMU arguments
   const char* subbuild;   // under the build tree
   const char* package;    // Debian package with the QEMU program
 };
-// M0+ runs as Cortex-M0 (ARMv6-M) code on the mps2-an385 model: QEMU counts instructions
-// of that code, not M0+ cycles (the AN385's core is an M3 model; ARMv6-M is a subset).
+// M0 runs as Cortex-M0 (ARMv6-M) code on the mps2-an385 model: QEMU counts instructions
+// of that code, not cycles (the AN385's core is an M3 model; ARMv6-M is a subset). M0+ is
+// the RP2040 under rp2040js, which counts cycles (run_rp2040).
 constexpr CpuRun kRuns[] = {
-    {EstimateCpu::cortex_m0plus, "cortex-m0plus", "qemu-system-arm", "mps2-an385", "", "arm/cortex-m0",
-     "qemu-system-arm"},
+    {EstimateCpu::cortex_m0plus, "cortex-m0plus", "", "", "", "", ""},
+    {EstimateCpu::cortex_m0, "cortex-m0", "qemu-system-arm", "mps2-an385", "", "arm/cortex-m0", "qemu-system-arm"},
     {EstimateCpu::cortex_m3, "cortex-m3", "qemu-system-arm", "mps2-an385", "", "arm/cortex-m3", "qemu-system-arm"},
     {EstimateCpu::cortex_m4, "cortex-m4", "qemu-system-arm", "mps2-an386", "", "arm/cortex-m4", "qemu-system-arm"},
     {EstimateCpu::rv32imc, "rv32imc", "qemu-system-riscv32", "virt", "-bios none -cpu rv32,a=false,f=false,d=false",
@@ -71,7 +75,6 @@ std::string last_lines(const std::string& out) {
 bool parse_estimate_cpu(const std::string& s, EstimateCpu& out) {
   for (const CpuRun& r : kRuns)
     if (s == r.name) return out = r.cpu, true;
-  if (s == "cortex-m0") return out = EstimateCpu::cortex_m0plus, true;
   return false;
 }
 
@@ -87,9 +90,26 @@ std::uint64_t bus_bits_per_frame(const fixel::RenderTarget& t) {
   return std::uint64_t{fixel::bits_per_pixel(t.format)} * t.width * t.height + kWindowCommandBits;
 }
 
-Estimate run_estimate(const CoreScene& cs, const EstimateRequest& r) {
-  const CpuRun& run = run_for(r.cpu);
-  Estimate e;
+namespace {
+
+// What the guest printed and how it ended.
+struct GuestRun {
+  int status = 0;
+  std::string output;
+};
+
+GuestRun run_guest(const qemu::Options& o) {
+  qemu::Process p(o);
+  GuestRun g;
+  g.status = p.wait_exit();
+  g.output = p.output();
+  return g;
+}
+
+std::string absolute(const std::string& p) { return std::filesystem::absolute(p).string(); }
+
+// QEMU -icount shift=0 with firmware/scene_runner: the frame's instruction count.
+GuestRun run_qemu(const CpuRun& run, const EstimateRequest& r, const std::string& blob, Estimate& e) {
   std::string qemu = r.qemu.empty() ? find_on_path(run.qemu) : r.qemu;
   if (qemu.empty() || access(qemu.c_str(), X_OK) != 0)
     throw ToolMissing(std::string("QEMU not found: ") + (r.qemu.empty() ? run.qemu + std::string(" on PATH") : r.qemu) +
@@ -104,11 +124,6 @@ Estimate run_estimate(const CoreScene& cs, const EstimateRequest& r) {
     throw ToolMissing("scene runner image " + e.firmware + " not found (build the firmware sub-builds: "
                       "cmake --build <build>, FIXEL_FIRMWARE=ON)");
   e.machine = std::string("QEMU ") + run.machine + ", -icount shift=0";
-
-  // The host's own frame: the emulated one must be bit-identical.
-  fixel::ChecksumSink host_sum;
-  const fixel::RenderStats host = render_core_to(cs, host_sum);
-
   qemu::Options o;
   o.qemu = qemu;
   o.machine = run.machine;
@@ -117,17 +132,62 @@ Estimate run_estimate(const CoreScene& cs, const EstimateRequest& r) {
   std::istringstream more(run.extra);
   for (std::string w; more >> w;) o.extra.push_back(w);
   o.timeout_s = r.timeout_s;
-  o.files = {{"fixel-scene.bin", serialize_core_scene(cs)}};
-  qemu::Process p(o);
-  const int status = p.wait_exit();
-  const std::string& out = p.output();
+  o.files = {{"fixel-scene.bin", blob}};
+  return run_guest(o);
+}
+
+// The RP2040 under rp2040js (tests/rp2040/estimate.mjs) with boards/pico/scene_runner,
+// which the rp2040 tests build with the Pico SDK: the frame's cycle count.
+GuestRun run_rp2040(const EstimateRequest& r, const std::string& blob, Estimate& e) {
+  const std::string how =
+      " (the rp2040 tests set it up: a host build with PICO_SDK_PATH and the RP2040 boot ROM, then "
+      "ctest -R rp2040.estimate; or give --rp2040-dir; --cpu cortex-m0 counts QEMU Cortex-M0 instructions "
+      "instead)";
+  const std::string node = find_on_path("node");
+  if (node.empty()) throw ToolMissing("cortex-m0plus is measured on rp2040js: node not found on PATH" + how);
+  const std::string dir = r.rp2040_dir.empty() ? FIXEL_RP2040_WORK_DIR : r.rp2040_dir;
+  if (dir.empty()) throw ToolMissing("cortex-m0plus is measured on rp2040js: this build has no rp2040 tests" + how);
+  e.firmware = r.firmware.empty() ? dir + "/pico-runner/fixel_pico_scene_runner.bin" : r.firmware;
+  const std::pair<const char*, std::string> needed[] = {
+      {"the rp2040js harness", dir + "/emu/estimate.mjs"},
+      {"rp2040js (npm)", dir + "/emu/node_modules/rp2040js/package.json"},
+      {"the RP2040 boot ROM", dir + "/emu/bootrom-b1.bin"},
+      {"the Pico scene runner image", e.firmware}};
+  for (const auto& [what, path] : needed)
+    if (!std::filesystem::exists(path))
+      throw ToolMissing(std::string("cortex-m0plus is measured on rp2040js: ") + what + " " + path + " not found" +
+                        how);
+  e.machine = "RP2040 core 0 on rp2040js, rp2040.core.cycles";
+  e.cycles = true;
+  qemu::Options o;
+  o.command = {node, absolute(dir + "/emu/estimate.mjs"), "--bootrom", absolute(dir + "/emu/bootrom-b1.bin"),
+               "--image", absolute(e.firmware), "--scene", "fixel-scene.bin"};
+  o.timeout_s = r.timeout_s;
+  o.files = {{"fixel-scene.bin", blob}};
+  return run_guest(o);
+}
+
+}  // namespace
+
+Estimate run_estimate(const CoreScene& cs, const EstimateRequest& r) {
+  const CpuRun& run = run_for(r.cpu);
+  Estimate e;
+  const std::string blob = serialize_core_scene(cs);
+  const GuestRun g = r.cpu == EstimateCpu::cortex_m0plus ? run_rp2040(r, blob, e) : run_qemu(run, r, blob, e);
+
+  // The host's own frame: the emulated one must be bit-identical.
+  fixel::ChecksumSink host_sum;
+  const fixel::RenderStats host = render_core_to(cs, host_sum);
+
+  const std::string& out = g.output;
   const size_t at = out.find("FIXEL ESTIMATE ");
   const std::string line = at == std::string::npos ? "" : out.substr(at, out.find('\n', at) - at);
-  std::uint64_t wrapped = 1, ok = 0, hash = 0;
-  if (status != 0 || !field(line, "instructions", &e.instructions) || !field(line, "pixels_covered", &e.pixels_covered) ||
-      !field(line, "hash", &hash) || !field(line, "wrapped", &wrapped) || !field(line, "ok", &ok) || wrapped || !ok)
+  std::uint64_t wrapped = 0, ok = 0, hash = 0;
+  if (g.status != 0 || !field(line, e.cycles ? "cycles" : "instructions", &e.count) ||
+      !field(line, "pixels_covered", &e.pixels_covered) || !field(line, "hash", &hash) ||
+      (!e.cycles && !field(line, "wrapped", &wrapped)) || !field(line, "ok", &ok) || wrapped || !ok)
     throw std::runtime_error("the scene runner did not report a frame (" +
-                             (status < 0 ? std::string("timeout or signal") : "exit status " + std::to_string(status)) +
+                             (g.status < 0 ? std::string("timeout or signal") : "exit status " + std::to_string(g.status)) +
                              "): " + last_lines(out));
   e.hash = static_cast<std::uint32_t>(hash);
   if (e.hash != host_sum.hash() || e.pixels_covered != host.pixels_covered) {
@@ -140,8 +200,8 @@ Estimate run_estimate(const CoreScene& cs, const EstimateRequest& r) {
 
   e.bits_per_pixel = fixel::bits_per_pixel(cs.target.format);
   e.bus_bits = bus_bits_per_frame(cs.target);
-  // One cycle per instruction: an estimate (see print_estimate).
-  e.render_ms = static_cast<double>(e.instructions) / (r.mhz * 1e3);
+  // Cycles, or one cycle per instruction: an estimate (see print_estimate).
+  e.render_ms = static_cast<double>(e.count) / (r.mhz * 1e3);
   e.bus_ms = static_cast<double>(e.bus_bits) / (r.bus_mhz * 1e3);
   e.render_bound = e.render_ms >= e.bus_ms;
   e.fps = 1000.0 / (e.render_bound ? e.render_ms : e.bus_ms);
@@ -156,19 +216,27 @@ void print_estimate(std::ostream& out, const std::string& scene, const CoreScene
                 fixel::pixel_format_name(t.format), estimate_cpu_name(r.cpu), e.machine.c_str());
   out << buf;
   if (r.cpu == EstimateCpu::cortex_m0plus)
-    out << "  counted as Cortex-M0 (ARMv6-M) code on QEMU's mps2-an385 model: an M0 instruction count, not M0+ "
+    out << "  counted as RP2040 cycles: the Pico SDK build (-O3) on rp2040js, which does not model the XIP flash "
+           "cache or bus contention\n";
+  if (r.cpu == EstimateCpu::cortex_m0)
+    out << "  counted as Cortex-M0 (ARMv6-M) code on QEMU's mps2-an385 model: an M0 instruction count, not "
            "cycles\n";
-  std::snprintf(buf, sizeof buf, "  render: %llu instructions/frame, %.1f per covered pixel (%llu px covered)\n",
-                static_cast<unsigned long long>(e.instructions),
-                e.pixels_covered ? static_cast<double>(e.instructions) / static_cast<double>(e.pixels_covered) : 0.0,
+  const char* unit = e.cycles ? "cycles" : "instructions";
+  std::snprintf(buf, sizeof buf, "  render: %llu %s/frame, %.1f per covered pixel (%llu px covered)\n",
+                static_cast<unsigned long long>(e.count), unit,
+                e.pixels_covered ? static_cast<double>(e.count) / static_cast<double>(e.pixels_covered) : 0.0,
                 static_cast<unsigned long long>(e.pixels_covered));
   out << buf;
   std::snprintf(buf, sizeof buf, "  frame hash %08x equals the host render's\n", e.hash);
   out << buf;
-  std::snprintf(buf, sizeof buf,
-                "  render time at %g MHz: %.2f ms (an estimate: 1 cycle per instruction assumed; wait states, "
-                "multi-cycle loads, branches and multiplies make it longer)\n",
-                r.mhz, e.render_ms);
+  if (e.cycles)
+    std::snprintf(buf, sizeof buf, "  render time at %g MHz: %.2f ms (the emulator's cycles; flash wait states make it "
+                  "longer on a real chip)\n", r.mhz, e.render_ms);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "  render time at %g MHz: %.2f ms (an estimate: 1 cycle per instruction assumed; wait states, "
+                  "multi-cycle loads, branches and multiplies make it longer)\n",
+                  r.mhz, e.render_ms);
   out << buf;
   std::snprintf(buf, sizeof buf,
                 "  bus time at %g MHz: %.2f ms (%u bits/pixel x %u x %u + %llu bits of window commands)\n", r.bus_mhz,

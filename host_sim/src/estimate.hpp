@@ -1,7 +1,9 @@
 // "How fast will this scene be on my chip?": one frame of a CoreScene run on an emulated
-// core (QEMU with -icount shift=0, firmware/scene_runner reading the serialized scene over
-// semihosting), checked against the host's frame hash, turned into render time at a clock,
-// the panel bus time at a bus clock, and frames per second with the two overlapped.
+// core, checked against the host's frame hash, turned into render time at a clock, the
+// panel bus time at a bus clock, and frames per second with the two overlapped. The core:
+// QEMU with -icount shift=0 (firmware/scene_runner reading the serialized scene over
+// semihosting: an instruction count), or, for cortex-m0plus, the RP2040 under rp2040js
+// (boards/pico/scene_runner reading it from flash, tests/rp2040/estimate.mjs: a cycle count).
 // Used by fixel-sim estimate (cmd_estimate.cpp) and fixel-show --sim. docs/estimate.md.
 #pragma once
 
@@ -14,8 +16,9 @@
 
 namespace fixel::host {
 
-enum class EstimateCpu { cortex_m0plus, cortex_m3, cortex_m4, rv32imc };
-// "cortex-m0plus" (also "cortex-m0"), "cortex-m3", "cortex-m4", "rv32imc".
+enum class EstimateCpu { cortex_m0plus, cortex_m0, cortex_m3, cortex_m4, rv32imc };
+// "cortex-m0plus" (RP2040 cycles, rp2040js), "cortex-m0" (QEMU M0 instructions),
+// "cortex-m3", "cortex-m4", "rv32imc".
 bool parse_estimate_cpu(const std::string& s, EstimateCpu& out);
 const char* estimate_cpu_name(EstimateCpu c);
 std::string estimate_cpu_list();
@@ -25,15 +28,18 @@ struct EstimateRequest {
   double mhz = 133;        // core clock
   double bus_mhz = 62.5;   // panel bus (SPI) clock
   std::string qemu;        // QEMU program; "" = qemu-system-arm / -riscv32 on PATH
-  std::string firmware;    // scene runner ELF; "" = the one this build tree made
+  std::string firmware;    // scene runner ELF (.bin for cortex-m0plus); "" = this build tree's
+  std::string rp2040_dir;  // cortex-m0plus: where emu/ (rp2040js, estimate.mjs, boot ROM) and
+                           // pico-runner/ are; "" = this build tree's tests/rp2040
   double timeout_s = 300;  // for the whole emulated run
 };
 
 // What the emulated run gave, and the figures derived from it.
 struct Estimate {
   std::string machine;         // how the core was emulated, e.g. "QEMU mps2-an385"
-  std::string firmware;        // the ELF that ran
-  std::uint64_t instructions = 0;
+  std::string firmware;        // the image that ran
+  std::uint64_t count = 0;     // instructions (QEMU) or cycles (rp2040js) of the frame
+  bool cycles = false;         // count is in core cycles
   std::uint64_t pixels_covered = 0;
   std::uint32_t hash = 0;      // the guest's frame hash (equal to the host's)
   std::uint32_t bits_per_pixel = 0;
@@ -42,7 +48,7 @@ struct Estimate {
   bool render_bound = true;    // the render, not the bus, limits the frame rate
 };
 
-// QEMU or the scene runner image is missing (fixel-sim exits 4).
+// The emulator (QEMU, node + rp2040js) or the scene runner image is missing (fixel-sim exits 4).
 class ToolMissing : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -32,7 +32,7 @@ Process::Process(const Options& opt) : opt_(opt) {
   char tmpl[] = "/tmp/fixel-qemu-XXXXXX";
   if (mkdtemp(tmpl) == nullptr) throw std::runtime_error("mkdtemp failed");
   dir_ = tmpl;
-  opt_.kernel = std::filesystem::absolute(opt.kernel).string();  // QEMU runs in dir_
+  if (opt.command.empty()) opt_.kernel = std::filesystem::absolute(opt.kernel).string();  // QEMU runs in dir_
   for (const auto& [name, bytes] : opt.files) {
     std::ofstream f(dir_ + "/" + name, std::ios::binary);
     f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -47,6 +47,7 @@ Process::Process(const Options& opt) : opt_(opt) {
     args.push_back("unix:" + dir_ + "/qmp.sock,server=on,wait=off");
   }
   args.insert(args.end(), opt.extra.begin(), opt.extra.end());
+  if (!opt.command.empty()) args = opt.command;
 
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("pipe failed");

@@ -1,5 +1,5 @@
-// Runs one QEMU guest (qemu-system-arm / -riscv32) for the QEMU tests and for
-// fixel-sim estimate: starts it in a private temp directory (with a QMP socket
+// Runs one QEMU guest (qemu-system-arm / -riscv32), or another emulator's command, for the
+// QEMU tests and for fixel-sim estimate: starts it in a private temp directory (with a QMP socket
 // if asked, and the given input files, which semihosting SYS_OPEN finds there),
 // collects its console output (semihosting text goes
 // to QEMU's stderr, merged with stdout here), waits for marker lines, takes
@@ -24,6 +24,10 @@ struct Options {
   // Files written into the temp directory (QEMU's working directory) before it starts:
   // name -> contents, for the guest to read through semihosting.
   std::vector<std::pair<std::string, std::string>> files;
+  // When not empty: run this program and its arguments instead of QEMU (qemu, machine,
+  // kernel, extra and qmp unused), with the same temp directory, files, output and timeout
+  // (fixel-sim estimate's rp2040js run: node estimate.mjs).
+  std::vector<std::string> command;
 };
 
 class Process {

@@ -117,9 +117,10 @@ add_test(NAME qemu.scene_blob_roundtrip
          COMMAND qemu_check scene-blob-roundtrip --scenes ${PROJECT_SOURCE_DIR}/host_sim/scenes)
 set_tests_properties(qemu.scene_blob_roundtrip PROPERTIES LABELS qemu TIMEOUT 120)
 
-# fixel-sim estimate: S1 on the emulated M0(+) and RV32IMC (scene runner images of the
+# fixel-sim estimate: S1 on the emulated M0 and RV32IMC (scene runner images of the
 # sub-builds); "not run" without QEMU, a failure when the frame differs from the host's.
-set(_est_cpus cortex-m0plus)
+# (cortex-m0plus is the RP2040 on rp2040js: tests/rp2040.)
+set(_est_cpus cortex-m0)
 if(FIXEL_RISCV_FIRMWARE)
   list(APPEND _est_cpus rv32imc)
 endif()

@@ -1,6 +1,7 @@
 # RP2040 tests (label rp2040): the Pico example (examples/pico) built against the Pico SDK,
 # run under the rp2040js emulator, its SPI bytes replayed into fixel's ST7789 simulator
-# and compared with the host render (run-test.sh says how). Not run (exit 77, CTest
+# and compared with the host render (run-test.sh says how); and fixel-sim estimate on the
+# RP2040 (estimate-test.sh). Not run (exit 77, CTest
 # SKIP_RETURN_CODE) where the SDK, the boot ROM, the ARM compiler, node or npm is missing.
 #
 # PICO_SDK_PATH and FIXEL_RP2040_BOOTROM: cache variables, else the environment variables
@@ -48,3 +49,12 @@ add_test(NAME rp2040.pico_spin_st7789
 set_tests_properties(rp2040.pico_spin_st7789 PROPERTIES LABELS rp2040 TIMEOUT 600 SKIP_RETURN_CODE 77
                      RESOURCE_LOCK rp2040_work)
 
+# fixel-sim estimate --cpu cortex-m0plus: S1's frame counted in RP2040 cycles on rp2040js by
+# the Pico scene runner (boards/pico/scene_runner, built here like the example), its hash
+# checked against the host's. The same work directory is fixel-sim's default --rp2040-dir.
+add_test(NAME rp2040.estimate_s1_cortex-m0plus
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estimate-test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
+                 "${PICO_SDK_PATH}" "${FIXEL_RP2040_BOOTROM}" "${CMAKE_GENERATOR}" $<TARGET_FILE:fixel-sim>
+                 ${PROJECT_SOURCE_DIR}/host_sim/scenes/s1-sphere.json)
+set_tests_properties(rp2040.estimate_s1_cortex-m0plus PROPERTIES LABELS rp2040 TIMEOUT 600 SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK rp2040_work)

@@ -1,5 +1,6 @@
 // fixel-sim estimate without an emulator run: the bus time arithmetic, and the command's
-// exits for bad input (2) and for a missing QEMU or scene runner image (4, naming it).
+// exits for bad input (2) and for a missing QEMU, rp2040js set-up or scene runner image (4,
+// naming it).
 #include <sstream>
 
 #include "cli/cli_app.hpp"
@@ -34,7 +35,7 @@ TEST_CASE("estimate: bus bits are the pixels plus the window commands") {
 
 TEST_CASE("estimate: core names") {
   fixel::host::EstimateCpu c{};
-  for (const char* n : {"cortex-m0plus", "cortex-m3", "cortex-m4", "rv32imc"}) {
+  for (const char* n : {"cortex-m0plus", "cortex-m0", "cortex-m3", "cortex-m4", "rv32imc"}) {
     REQUIRE(fixel::host::parse_estimate_cpu(n, c));
     CHECK(std::string(fixel::host::estimate_cpu_name(c)) == n);
   }
@@ -58,4 +59,16 @@ TEST_CASE("estimate: a missing QEMU or firmware image exits 4 naming it") {
            "/nonexistent/scene_runner.elf"});
   CHECK(r.rc == 4);
   CHECK(r.err.find("/nonexistent/scene_runner.elf not found") != std::string::npos);
+}
+
+TEST_CASE("estimate: cortex-m0plus without the rp2040js set-up exits 4, naming it and cortex-m0") {
+  const Run r = sim({"estimate", "--scene", kS1, "--cpu", "cortex-m0plus", "--rp2040-dir", "/nonexistent/rp2040"});
+  CHECK(r.rc == 4);
+  // Without node the message names node; with it, the first missing file of the set-up.
+  const bool named = r.err.find("node not found on PATH") != std::string::npos ||
+                     r.err.find("/nonexistent/rp2040/emu/estimate.mjs not found") != std::string::npos;
+  CHECK(named);
+  CHECK(r.err.find("cortex-m0plus is measured on rp2040js") != std::string::npos);
+  CHECK(r.err.find("--cpu cortex-m0 counts QEMU Cortex-M0 instructions") != std::string::npos);
+  CHECK(r.out.find("estimate:") == std::string::npos);  // no figure from another core
 }
