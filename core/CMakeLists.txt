@@ -18,8 +18,11 @@ if(NOT DEFINED FIXEL_CORE_FLAGS)
 endif()
 file(GLOB_RECURSE FIXEL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB_RECURSE FIXEL_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*.hpp)
+# Internal headers (src/<job>/*.hpp): parts of the one translation unit of their folder that
+# includes them (render/frame_loop.cpp, raster/span.cpp), listed for IDEs, never installed.
+file(GLOB_RECURSE FIXEL_CORE_INTERNAL_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp)
 
-add_library(fixel_core STATIC ${FIXEL_CORE_SOURCES} ${FIXEL_CORE_HEADERS})
+add_library(fixel_core STATIC ${FIXEL_CORE_SOURCES} ${FIXEL_CORE_HEADERS} ${FIXEL_CORE_INTERNAL_HEADERS})
 add_library(fixel::core ALIAS fixel_core)
 set_target_properties(fixel_core PROPERTIES EXPORT_NAME core)
 target_include_directories(fixel_core PUBLIC

@@ -3,7 +3,7 @@
 // Owns: FastShading / FastLight (the per-material, per-light setup, built once per object by
 // make_fast_shading), the three inline per-pixel steps fast_begin, fast_add, fast_finish
 // (UQ1.15 out: Gouraud vertices), and the span loops' 8-bit-scale steps base8_q16,
-// add_diffuse8, add_specular8, finish8 (raster_span.cpp, which has its own rsqrt and cosines).
+// add_diffuse8, add_specular8, finish8 (core/src/raster/phong_span.hpp, which has its own cosines).
 // Valid for an infinite viewer and directional lights only (make_fast_shading returns false
 // otherwise: use shade() from lighting.hpp). The result is the same model as shade().
 //
