@@ -3,7 +3,8 @@
 // Owns: the core's one rsqrt table (193 knots, kRsqrtKnots), the Newton iterations,
 // ScaleFactor (a mantissa/exponent pair: value = mant * 2^-(30 + exp)), rsqrt_q / recip_q of
 // any unsigned fixed-point input, mul_scale (value times a ScaleFactor into any output
-// format), cos_q30 (dot / sqrt(len2)), normalize, and rsqrt_mant_q29, the Phong span loop's
+// format), cos_q30 (dot / sqrt(len2)), normalize, normalize_wide (an exact int64 vector's
+// direction: face and vertex normals), and rsqrt_mant_q29, the Phong span loop's
 // per-pixel rsqrt (one Newton step from a linear seed).
 //
 // rsqrt_mant's method: x is normalised by an even shift to u in [1/4, 1) (Q0.32); a Q1.15
@@ -188,6 +189,20 @@ constexpr Vec3<Q2_30> normalize(Vec3<T> v) noexcept {
     return Q2_30::from_raw(mul_scale(static_cast<int32_t>(a.raw), T::frac_bits, r, 30));
   };
   return {c(v.x), c(v.y), c(v.z)};
+}
+
+// The direction of an exact wide vector (|v_k| < 2^63, big = the largest |v_k|) as a Q2.30
+// unit vector: the components shifted right together until each fits 30 bits, then
+// normalised; the zero vector stays zero. The shift is searched, not taken from clz64: the
+// vectors here nearly always need none or one step (S1's face and vertex normals, the 36k
+// sphere's), where the search is one or two compares and clz64 measured more instructions.
+constexpr Vec3<Q2_30> normalize_wide(const int64_t v[3], int64_t big) noexcept {
+  int sh = 0;
+  while ((big >> sh) >= (int64_t{1} << 30)) ++sh;
+  using Raw = Fixed<int32_t, 30>;
+  return normalize(Vec3<Raw>{Raw::from_raw(static_cast<int32_t>(v[0] >> sh)),
+                             Raw::from_raw(static_cast<int32_t>(v[1] >> sh)),
+                             Raw::from_raw(static_cast<int32_t>(v[2] >> sh))});
 }
 
 // |v| in format R (len2 * rsqrt(len2)).

@@ -162,13 +162,7 @@ Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept {
     if (abs64(v[i]) > big) big = abs64(v[i]);
   }
   if (big == 0) return {Q2_30::zero(), Q2_30::zero(), Q2_30::zero()};
-  int shift = 0;
-  while ((big >> shift) >= (int64_t{1} << 30)) ++shift;
-  using Raw30 = Fixed<int32_t, 30>;
-  const Vec3<Raw30> u{Raw30::from_raw(static_cast<int32_t>(v[0] >> shift)),
-                      Raw30::from_raw(static_cast<int32_t>(v[1] >> shift)),
-                      Raw30::from_raw(static_cast<int32_t>(v[2] >> shift))};
-  return normalize(u);
+  return normalize_wide(v, big);
 }
 
 uint32_t depth_q28(const Viewport& vp, Q16_16 w) noexcept {

@@ -35,12 +35,7 @@ uint32_t compute_vertex_normals(const Mesh& mesh, MeshNormal* out, int64_t* scra
       ++zero;
       continue;
     }
-    int sh = 0;
-    while ((big >> sh) >= (int64_t{1} << 30)) ++sh;
-    using Raw = Fixed<int32_t, 30>;
-    const Vec3<Q2_30> u = normalize(Vec3<Raw>{Raw::from_raw(static_cast<int32_t>(s[0] >> sh)),
-                                              Raw::from_raw(static_cast<int32_t>(s[1] >> sh)),
-                                              Raw::from_raw(static_cast<int32_t>(s[2] >> sh))});
+    const Vec3<Q2_30> u = normalize_wide(s, big);
     out[i] = {u.x.to<Q1_15>(), u.y.to<Q1_15>(), u.z.to<Q1_15>()};
   }
   return zero;
