@@ -50,7 +50,7 @@ void collect(void* ctx, const fixel::GeometryTriangle& t) {
     r.x[k] = t.screen.v[k].x_q4;
     r.y[k] = t.screen.v[k].y_q4;
     for (size_t j = 0; j < 3; ++j)
-      r.bary[k][j] = std::ldexp(static_cast<double>(t.bary_q30[k][j]), -30);
+      r.bary[k][j] = std::ldexp(static_cast<double>(t.bary[k][j].raw), -30);
   }
   g->tris.push_back(r);
 }

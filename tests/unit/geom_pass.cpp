@@ -94,7 +94,7 @@ TEST_CASE("geometry_pass matches the renderer through the near plane, with sourc
     if (!g.clipped) continue;
     ++clipped;
     for (int k = 0; k < 3; ++k) {
-      const int64_t sum = int64_t{g.bary_q30[k][0]} + g.bary_q30[k][1] + g.bary_q30[k][2];
+      const int64_t sum = int64_t{g.bary[k][0].raw} + g.bary[k][1].raw + g.bary[k][2].raw;
       CHECK(std::llabs(sum - (int64_t{1} << 30)) <= 4);
       CHECK(g.w_q16[k] >= s.camera.near_plane.raw - 2);  // in front after clipping
     }

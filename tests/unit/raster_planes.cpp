@@ -25,7 +25,7 @@ ScreenTriangle random_triangle(std::mt19937& rng, double ratio) {
       t.v[k].y_q4 = t.v[0].y_q4 + small(rng);
     }
     const double z0 = std::ldexp(1.0, 20 + static_cast<int>(rng() % 8));
-    for (int k = 0; k < 3; ++k) t.v[k].z_q28 = static_cast<uint32_t>(z0 / zr(rng));
+    for (int k = 0; k < 3; ++k) t.v[k].z = UQ4_28::from_raw(static_cast<uint32_t>(z0 / zr(rng)));
     const int64_t a = signed_area2(t.v[0], t.v[1], t.v[2]);
     if (a == 0) continue;
     if (a < 0) std::swap(t.v[1], t.v[2]);
@@ -83,7 +83,7 @@ TEST_CASE("Gouraud planes: N / D is the perspective-correct colour at covered pi
     for_each_covered(t, [&](int32_t x, int32_t y, const double lambda[3]) {
       double num[3] = {0, 0, 0}, den = 0;
       for (int k = 0; k < 3; ++k) {
-        const double zeta = affine ? 1.0 : static_cast<double>(t.v[k].z_q28);
+        const double zeta = affine ? 1.0 : static_cast<double>(t.v[k].z.raw);
         den += lambda[k] * zeta;
         for (int c = 0; c < 3; ++c) num[c] += lambda[k] * zeta * attr[k][c];
       }
@@ -129,7 +129,7 @@ TEST_CASE("Phong planes: the normal's direction is the perspective-correct inter
     for_each_covered(t, [&](int32_t x, int32_t y, const double lambda[3]) {
       double want[3] = {0, 0, 0}, got[3];
       for (int k = 0; k < 3; ++k)
-        for (int c = 0; c < 3; ++c) want[c] += lambda[k] * static_cast<double>(t.v[k].z_q28) * attr[k][c];
+        for (int c = 0; c < 3; ++c) want[c] += lambda[k] * static_cast<double>(t.v[k].z.raw) * attr[k][c];
       double lw = 0, lg = 0, dot = 0;
       for (int c = 0; c < 3; ++c) {
         got[c] = plane_value(a.v.phong.normal[c], a, x, y);

@@ -455,5 +455,6 @@ using Q4_12 = Fixed<int16_t, 12>;    // 16-bit values in [-8, 8)
 using UQ0_16 = Fixed<uint16_t, 16>;  // [0, 1) in 16 bits (specular table entries)
 using UQ4_12 = Fixed<uint16_t, 12>;  // [0, 16) in 16 bits (fast-path Ip*K products)
 using UQ1_15 = Fixed<uint16_t, 15>;  // [0, 2) in 16 bits (shaded channels, 1.0 = 32768)
+using UQ4_28 = Fixed<uint32_t, 28>;  // [0, 16) in 32 bits (depth near / w: 1.0 at the near plane)
 
 }  // namespace fixel

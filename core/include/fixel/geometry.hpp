@@ -50,18 +50,18 @@ Q16_16 eye_depth(const ObjectXform& x, MeshPosition p) noexcept;
 Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept;
 
 // Eye depth w = -z_eye as near / w in Q0.28, for near <= w; clamped to [1, 2^28].
-uint32_t depth_q28(const Viewport& vp, Q16_16 w) noexcept;
+UQ4_28 depth_q28(const Viewport& vp, Q16_16 w) noexcept;
 
 // Projects an eye position. Returns false when the point is not strictly usable (w outside
 // [near, far] or the screen position outside the guard band); `out` is then unspecified.
-// with_depth = false leaves out->z_q28 at 0 (the renderer's xy cache: one division less).
+// with_depth = false leaves out->z at 0 (the renderer's xy cache: one division less).
 bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out, bool with_depth = true) noexcept;
 
 // A polygon vertex during clipping: eye position plus its weights over the source
 // triangle's three vertices (Q2.30, summing to ~1), from which attributes are interpolated.
 struct ClipVertex {
   Vec3<Q16_16> eye;
-  int32_t bary_q30[3];
+  Q2_30 bary[3];
 };
 constexpr int kMaxClipVertices = 9;  // a triangle clipped by 6 planes has at most 9 corners
 

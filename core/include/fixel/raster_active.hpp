@@ -15,7 +15,7 @@ namespace fixel {
 struct TrianglePiece {
   ScreenTriangle s;           // oriented: signed_area2 > 0
   int32_t w_q16[3];           // eye depth per vertex
-  int32_t bary_q30[3][3];     // piece vertex k = sum_j bary[k][j] * source vertex j
+  Q2_30 bary[3][3];           // piece vertex k = sum_j bary[k][j] * source vertex j
 };
 
 enum class PieceResult : uint8_t { ok, culled_back, degenerate, outside };
@@ -70,7 +70,7 @@ struct Plane {
 //    and |du|^2 of their x steps du, the span loop's constant second difference of |u|^2.
 struct ActiveTriangle {
   EdgeWalk walk[3];
-  uint32_t z[3];        // near / w per vertex, Q0.28
+  UQ4_28 z[3];          // near / w per vertex
   uint32_t order;       // submission order: global triangle index * 8 + piece
   int16_t y_end;        // first row past the triangle
   int16_t ox, oy;       // the planes' origin pixel

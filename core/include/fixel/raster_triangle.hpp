@@ -26,7 +26,7 @@ namespace fixel {
 struct ScreenVertex {
   int32_t x_q4 = 0;   // screen x in 1/16 pixel, |x_q4| < 2^15
   int32_t y_q4 = 0;   // screen y in 1/16 pixel (y down), |y_q4| < 2^15
-  uint32_t z_q28 = 0; // depth near / w in Q0.28: 2^28 at the near plane, smaller is farther
+  UQ4_28 z = {0};     // depth near / w: 1.0 (2^28) at the near plane, smaller is farther
 };
 
 struct ScreenTriangle {

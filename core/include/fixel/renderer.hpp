@@ -109,9 +109,9 @@ struct GeometryTriangle {
   bool clipped = false;
   bool back_face = false;    // a back face drawn because culling is off
   int32_t w_q16[3] = {0, 0, 0};  // eye depth of each vertex, Q16.16
-  // Vertex k of this triangle = sum_j bary_q30[k][j] * source vertex j (mesh order), Q2.30.
+  // Vertex k of this triangle = sum_j bary[k][j] * source vertex j (mesh order).
   // Front faces come with vertices 1 and 2 swapped (screen orientation), visible here.
-  int32_t bary_q30[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  Q2_30 bary[3][3] = {};
 };
 using GeometryCallback = void (*)(void* ctx, const GeometryTriangle& t);
 

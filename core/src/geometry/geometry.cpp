@@ -49,7 +49,7 @@ ClipVertex intersect(const ClipVertex& in, const ClipVertex& out, int64_t d_in,
   r.eye.x = Q16_16::from_raw(lerp(in.eye.x.raw, out.eye.x.raw));
   r.eye.y = Q16_16::from_raw(lerp(in.eye.y.raw, out.eye.y.raw));
   r.eye.z = Q16_16::from_raw(lerp(in.eye.z.raw, out.eye.z.raw));
-  for (int i = 0; i < 3; ++i) r.bary_q30[i] = lerp(in.bary_q30[i], out.bary_q30[i]);
+  for (int i = 0; i < 3; ++i) r.bary[i] = Q2_30::from_raw(lerp(in.bary[i].raw, out.bary[i].raw));
   return r;
 }
 
@@ -165,13 +165,13 @@ Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept {
   return normalize_wide(v, big);
 }
 
-uint32_t depth_q28(const Viewport& vp, Q16_16 w) noexcept {
-  if (w.raw <= vp.near_plane.raw) return 1u << 28;
+UQ4_28 depth_q28(const Viewport& vp, Q16_16 w) noexcept {
+  if (w.raw <= vp.near_plane.raw) return UQ4_28::one();
   // near < w, so the quotient is < 2^28: the 32-bit-operand division applies when near > 0.
   const int64_t z = vp.near_plane.raw > 0
                         ? udiv64_32(static_cast<uint64_t>(vp.near_plane.raw) << 28, static_cast<uint32_t>(w.raw))
                         : (int64_t{vp.near_plane.raw} << 28) / w.raw;
-  return z < 1 ? 1u : static_cast<uint32_t>(z);
+  return UQ4_28::from_raw(z < 1 ? 1u : static_cast<uint32_t>(z));
 }
 
 bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out, bool with_depth) noexcept {
@@ -187,7 +187,7 @@ bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out, bool with_
     return false;
   out->x_q4 = static_cast<int32_t>(sx);
   out->y_q4 = static_cast<int32_t>(sy);
-  out->z_q28 = with_depth ? depth_q28(vp, Q16_16::from_raw(w)) : 0u;
+  out->z = with_depth ? depth_q28(vp, Q16_16::from_raw(w)) : UQ4_28::zero();
   return true;
 }
 
@@ -202,7 +202,7 @@ ScreenVertex project_clipped(const Viewport& vp, Vec3<Q16_16> eye) noexcept {
   ScreenVertex s;
   s.x_q4 = clamp_q4(clamp_to(sx, -g, int64_t{vp.width} * 16 + g));
   s.y_q4 = clamp_q4(clamp_to(sy, -g, int64_t{vp.height} * 16 + g));
-  s.z_q28 = depth_q28(vp, Q16_16::from_raw(static_cast<int32_t>(w > INT32_MAX ? INT32_MAX : w)));
+  s.z = depth_q28(vp, Q16_16::from_raw(static_cast<int32_t>(w > INT32_MAX ? INT32_MAX : w)));
   return s;
 }
 
@@ -212,7 +212,7 @@ int clip_triangle(const Viewport& vp, const Vec3<Q16_16> tri[3],
   int n = 3;
   for (int i = 0; i < 3; ++i) {
     buf[0][i].eye = tri[i];
-    for (int j = 0; j < 3; ++j) buf[0][i].bary_q30[j] = i == j ? (1 << 30) : 0;
+    for (int j = 0; j < 3; ++j) buf[0][i].bary[j] = Q2_30::from_raw(i == j ? (1 << 30) : 0);
   }
   int cur = 0;
   for (int k = 0; k < 6 && n > 0; ++k) {

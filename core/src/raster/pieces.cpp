@@ -12,9 +12,9 @@ void swap_vertices_1_2(TrianglePiece& p) noexcept {
   p.w_q16[1] = p.w_q16[2];
   p.w_q16[2] = w;
   for (int j = 0; j < 3; ++j) {
-    const int32_t b = p.bary_q30[1][j];
-    p.bary_q30[1][j] = p.bary_q30[2][j];
-    p.bary_q30[2][j] = b;
+    const Q2_30 b = p.bary[1][j];
+    p.bary[1][j] = p.bary[2][j];
+    p.bary[2][j] = b;
   }
 }
 
@@ -100,7 +100,7 @@ void setup_active(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdge
     if (vertex_of_walk != nullptr) vertex_of_walk[i] = order[i];
   }
   // Weight i belongs to walk i, i.e. to vertex order[i] (edge k is opposite vertex k).
-  for (int i = 0; i < 3; ++i) a.z[i] = s.v[order[i]].z_q28;
+  for (int i = 0; i < 3; ++i) a.z[i] = s.v[order[i]].z;
   int32_t y0 = 0, y1 = 0;
   row_range(s, &y0, &y1);
   a.y_end = static_cast<int16_t>(y1 > 32767 ? 32767 : y1);
@@ -138,7 +138,7 @@ PieceResult make_pieces(const Viewport& vp, const Vec3<Q16_16> eye[3], const Scr
     for (int k = 0; k < 3; ++k) {
       p.s.v[k] = sv[k];
       p.w_q16[k] = -eye[k].z.raw;
-      for (int j = 0; j < 3; ++j) p.bary_q30[k][j] = k == j ? (1 << 30) : 0;
+      for (int j = 0; j < 3; ++j) p.bary[k][j] = Q2_30::from_raw(k == j ? (1 << 30) : 0);
     }
     if (area < 0) {
       swap_vertices_1_2(p);  // orient for the rasterizer (area2 > 0)
@@ -169,7 +169,7 @@ PieceResult make_pieces(const Viewport& vp, const Vec3<Q16_16> eye[3], const Scr
     for (int k = 0; k < 3; ++k) {
       p.s.v[k] = ps[idx[k]];
       p.w_q16[k] = -poly[idx[k]].eye.z.raw;
-      for (int j = 0; j < 3; ++j) p.bary_q30[k][j] = poly[idx[k]].bary_q30[j];
+      for (int j = 0; j < 3; ++j) p.bary[k][j] = poly[idx[k]].bary[j];
     }
     if (flip) swap_vertices_1_2(p);
   }

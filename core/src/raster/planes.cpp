@@ -42,7 +42,7 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdges&
   a.ox = static_cast<int16_t>(ox);
   a.oy = static_cast<int16_t>(oy);
   uint32_t zmax = 1;
-  for (int k = 0; k < 3; ++k) zmax = s.v[k].z_q28 > zmax ? s.v[k].z_q28 : zmax;
+  for (int k = 0; k < 3; ++k) zmax = s.v[k].z.raw > zmax ? s.v[k].z.raw : zmax;
   const int zb = bit_length64(zmax);
   int64_t eo[3], ea[3], eb[3];
   uint64_t m = 0;
@@ -61,7 +61,7 @@ void set_planes(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdges&
   const int sh = bit_length64(magnitude64(area)) + 1 - t;
   uint32_t zeta[3];
   for (int k = 0; k < 3; ++k) {
-    const uint32_t z = s.v[k].z_q28;
+    const uint32_t z = s.v[k].z.raw;
     zeta[k] = affine ? (1u << 15) - 1u : (zb > 15 ? z >> (zb - 15) : z << (15 - zb));
   }
   // Plane i = sum over k of E_k(origin / per x / per y) * w_ki, w_ki = attr_ki zeta_k >> t.

@@ -25,7 +25,7 @@ int32_t depth_at(const ActiveTriangle& a, int32_t x) noexcept {
   edge_values(a, x, e);
   int64_t num = 0, den = 0;
   for (int k = 0; k < 3; ++k) {
-    num += smul64x32(e[k], a.z[k]);
+    num += smul64x32(e[k], a.z[k].raw);
     den += e[k];
   }
   // den = area2 (< 2^32 for any triangle a target holds): a 64 / 32 division, exact.
@@ -39,7 +39,7 @@ int32_t depth_step(const ActiveTriangle& a) noexcept {
   edge_steps(a, de);
   const int64_t area = e[0] + e[1] + e[2];  // sum of the edge functions: area2 everywhere
   int64_t dz = 0;
-  for (int k = 0; k < 3; ++k) dz += smul32_wide(de[k], static_cast<int32_t>(a.z[k]));  // z < 2^28
+  for (int k = 0; k < 3; ++k) dz += smul32_wide(de[k], static_cast<int32_t>(a.z[k].raw));  // z <= 2^28
   return area > 0 ? saturate<int32_t>(div_round64_den32(dz, area)) : 0;
 }
 

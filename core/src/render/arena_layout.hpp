@@ -23,7 +23,7 @@ struct CachedVertex {
 struct ShadeSlot {
   uint16_t tag;      // global vertex index + 1; 0: empty
   uint16_t v[3];
-  uint32_t z_q28;    // near / w (ScreenVertex::z_q28)
+  UQ4_28 z;          // near / w (ScreenVertex::z)
 };
 static_assert(sizeof(ShadeSlot) == 12, "the RAM formula in renderer.hpp counts 12 B per slot");
 

@@ -53,7 +53,7 @@ bool geometry_pass(const Scene& scene, const RenderTarget& target, GeometryCallb
         gt.back_face = flipped;
         for (int k = 0; k < 3; ++k) {
           gt.w_q16[k] = pieces[i].w_q16[k];
-          for (int j = 0; j < 3; ++j) gt.bary_q30[k][j] = pieces[i].bary_q30[k][j];
+          for (int j = 0; j < 3; ++j) gt.bary[k][j] = pieces[i].bary[k][j];
         }
         cb(ctx, gt);
       }

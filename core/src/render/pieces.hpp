@@ -16,7 +16,7 @@ namespace {
 // reordered: make_pieces swaps vertices 1 and 2 of a front face).
 inline int source_vertex(const TrianglePiece& p, int k) noexcept {
   int j = 0;
-  while (j < 2 && p.bary_q30[k][j] == 0) ++j;
+  while (j < 2 && p.bary[k][j].raw == 0) ++j;
   return j;
 }
 

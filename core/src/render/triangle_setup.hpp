@@ -111,7 +111,7 @@ __attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
     const uint32_t gv = of.vbase + tri.v[k];
     const CachedVertex& c = f.cache[gv];
     const ShadeSlot* s = cached ? shade_slot(f, gv) : nullptr;
-    if (s != nullptr && s->tag == shade_tag(gv)) return {c.x_q4, c.y_q4, s->z_q28};
+    if (s != nullptr && s->tag == shade_tag(gv)) return {c.x_q4, c.y_q4, s->z};
     const Q16_16 w = Q16_16::from_raw(-eye_depth(of.xf, mesh.positions[tri.v[k]]).raw);
     return {c.x_q4, c.y_q4, depth_q28(f.vp, w)};
   };
@@ -123,7 +123,7 @@ __attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
   const int32_t b1 = front ? 0 : one, b2 = front ? one : 0;
   const TrianglePiece p{{{sv[0], front ? sv[2] : sv[1], front ? sv[1] : sv[2]}},
                         {0, 0, 0},
-                        {{one, 0, 0}, {0, b1, b2}, {0, b2, b1}}};
+                        {{{one}, {0}, {0}}, {{0}, {b1}, {b2}}, {{0}, {b2}, {b1}}}};  // Q2.30 raw
   activate_pieces(f, src, y, &p, 1, false, nullptr);
 }
 
@@ -185,9 +185,9 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   uint16_t cached[3][3];
   // Not zero-initialised (a memset call each on M0 -Os): every element is written before it
   // is read, on the paths that read it.
-  uint32_t src_z[3];  // unclipped: source vertex k's depth, from the piece
+  uint32_t src_z[3];  // unclipped: source vertex k's depth (UQ4.28 raw), from the piece
   if (!clipped)
-    for (int k = 0; k < 3; ++k) src_z[source_vertex(pieces[0], k)] = pieces[0].s.v[k].z_q28;
+    for (int k = 0; k < 3; ++k) src_z[source_vertex(pieces[0], k)] = pieces[0].s.v[k].z.raw;
   if (mesh.normals != nullptr &&
       (so.shading == Shading::gouraud || (so.shading == Shading::phong && !clipped))) {
     for (int k = 0; k < 3; ++k) {
@@ -198,7 +198,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     }
   }
   auto store = [&](int k, uint16_t a, uint16_t b, uint16_t c) {
-    if (slot[k] != nullptr && !clipped) *slot[k] = {shade_tag(of.vbase + tri.v[k]), {a, b, c}, src_z[k]};
+    if (slot[k] != nullptr && !clipped) *slot[k] = {shade_tag(of.vbase + tri.v[k]), {a, b, c}, UQ4_28::from_raw(src_z[k])};
   };
   Vec3<Q2_30> vn[3];
   if (so.shading != Shading::flat) {
@@ -266,7 +266,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     for (int k = 0; k < 3; ++k) {
       // Source weights of piece vertex k (identity unless clipped; a flipped unclipped
       // triangle has rows 1 and 2 swapped).
-      const int32_t* b = p.bary_q30[k];
+      const Q2_30* b = p.bary[k];
       const int j = source_vertex(p, k);  // the source vertex, when identity
       if (so.shading == Shading::gouraud) {
         if (identity) {  // the source colour (UQ1.15, non-negative): only the upper clamp
@@ -274,7 +274,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
         } else {
           for (int c = 0; c < 3; ++c) {
             int64_t sum = 0;
-            for (int i = 0; i < 3; ++i) sum += int64_t{b[i]} * src_color[i][c];
+            for (int i = 0; i < 3; ++i) sum += int64_t{b[i].raw} * src_color[i][c];
             const int64_t v = shift_right_round64(sum, 30);
             attr[k][c] = static_cast<int32_t>(v < 0 ? 0 : (v > 32768 ? 32768 : v));
           }
@@ -286,9 +286,9 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
         } else {
           int64_t sum[3] = {0, 0, 0};
           for (int i = 0; i < 3; ++i) {
-            sum[0] += int64_t{b[i]} * vn[i].x.raw;
-            sum[1] += int64_t{b[i]} * vn[i].y.raw;
-            sum[2] += int64_t{b[i]} * vn[i].z.raw;
+            sum[0] += int64_t{b[i].raw} * vn[i].x.raw;
+            sum[1] += int64_t{b[i].raw} * vn[i].y.raw;
+            sum[2] += int64_t{b[i].raw} * vn[i].z.raw;
           }
           for (int c = 0; c < 3; ++c) attr[k][c] = to_q15(Q2_30::from_raw(shift_round_sat32(sum[c], 30)));
         }
