@@ -1,8 +1,9 @@
 // What the target core can do in one instruction, for the exact arithmetic helpers that
 // pick a cheaper method per target (fixed.hpp, recip.hpp, the span loop). Every method gives
 // the same integers, so images stay bit-identical between host and MCU; only the cost differs.
-// Owns the feature macros below and the bit-count intrinsics every part of the core uses
-// (clz32, clz64, even_clz32): nothing else in core/ calls __builtin_clz.
+// Owns the feature macros below and the intrinsics every part of the core uses: the bit
+// counts (clz32, clz64, even_clz32) and the overflow-checked add (add_overflows): nothing
+// else in core/ calls __builtin_clz or __builtin_add_overflow.
 #pragma once
 
 #include <stdint.h>
@@ -104,6 +105,12 @@ constexpr int clz64(uint64_t x) noexcept {
   const uint32_t hi = static_cast<uint32_t>(x >> 32);
   return hi != 0 ? clz32_nonzero(hi) : 32 + clz32(static_cast<uint32_t>(x));
 #endif
+}
+
+// *r = a + b (modulo 2^64); true when the exact sum does not fit (the add and its overflow
+// flag, or the two-word add and a sign test on 32-bit cores).
+__attribute__((always_inline)) constexpr bool add_overflows(int64_t a, int64_t b, int64_t* r) noexcept {
+  return __builtin_add_overflow(a, b, r);
 }
 
 }  // namespace fixel

@@ -55,7 +55,7 @@ namespace detail {
 // Saturating int64 add: three products of 32-bit values can exceed 2^63 only in corner cases.
 constexpr int64_t add_sat64(int64_t a, int64_t b) noexcept {
   int64_t r = 0;
-  if (__builtin_add_overflow(a, b, &r)) {
+  if (add_overflows(a, b, &r)) {
     return a > 0 ? std::numeric_limits<int64_t>::max() : std::numeric_limits<int64_t>::min();
   }
   return r;

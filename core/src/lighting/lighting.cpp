@@ -161,7 +161,7 @@ RgbQ24 shade_q24(const Material& m, const LightingEnv& env, Vec3<Q2_30> n, Vec3<
       // as a fuzzed view direction has): then halved, one bit less, same cosine to 2^-30.
       int64_t nlv60 = 0;
       const int32_t nh = h2 == 0 ? 0
-                         : !__builtin_add_overflow(nl60, nv60, &nlv60)
+                         : !add_overflows(nl60, nv60, &nlv60)
                              ? cos_q30(nlv60, 60, h2, 60)
                              : cos_q30((nl60 >> 1) + (nv60 >> 1), 59, h2, 60);
       u = nh <= 0 ? kOneQ30 : kOneQ30 - nh;
