@@ -43,8 +43,55 @@ std::vector<std::string> module_depends(const fs::path& ko) {
     if (!d.empty()) out.push_back(module_key(d));
   return out;
 }
-bool is_vmlinuz(const fs::path& p) { return p.filename().string().rfind("vmlinuz-6.1.0-", 0) == 0; }
+bool is_vmlinuz(const fs::path& p, const Arch& a) {
+  const std::string n = p.filename().string(), tail = "-" + a.deb;
+  return n.rfind("vmlinuz-6.1.0-", 0) == 0 && n.size() > tail.size() && n.compare(n.size() - tail.size(), tail.size(), tail) == 0;
+}
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+// The options that make apt-get / apt-cache work on `a`'s packages: none for
+// the native architecture; else a private configuration under `cache`/apt
+// (sources, lists, archives, no dpkg status, no lock), updated once.
+bool apt_options(const Arch& a, const fs::path& cache, std::string* opts, std::string* why) {
+  opts->clear();
+  if (native(a)) return true;
+  const fs::path apt = fs::absolute(cache) / "apt";
+  *opts = " -o APT::Architecture=" + a.deb + " -o APT::Architectures=" + a.deb +
+          " -o Dir::Etc::SourceList=" + quoted(apt / "sources.list") + " -o Dir::Etc::SourceParts=" +
+          quoted(apt / "sources.list.d") + " -o Dir::State::Lists=" + quoted(apt / "lists") +
+          " -o Dir::Cache=" + quoted(apt / "cache") +
+          " -o Dir::State::status=/dev/null -o Debug::NoLocking=1 -o APT::Sandbox::User=root"
+          " -o Acquire::Retries=1 -o Acquire::http::Timeout=20";
+  const std::string key = "deb [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] ";
+  std::string sources;
+  for (const char* suite : {"bookworm", "bookworm-updates", "bookworm-backports"})
+    sources += key + "http://deb.debian.org/debian " + suite + " main\n";
+  sources += key + "http://deb.debian.org/debian-security bookworm-security main\n";
+  if (slurp(apt / "updated") == sources) return true;  // lists fetched for these sources
+  for (const char* d : {"lists/partial", "cache/archives/partial", "sources.list.d"}) fs::create_directories(apt / d);
+  std::ofstream(apt / "sources.list") << sources;
+  int rc = 0;
+  const std::string out = run("apt-get" + *opts + " update", &rc);
+  if (rc != 0) { *why = "apt-get update for " + a.deb + " failed: " + out.substr(0, 300); return false; }
+  std::ofstream(apt / "updated") << sources;
+  return true;
+}
 }  // namespace
+
+const Arch& amd64() {
+  static const Arch a{"amd64", "qemu-system-x86_64", "ttyS0", {}, "qemu-system-x86"};
+  return a;
+}
+const Arch& arm64() {
+  static const Arch a{"arm64", "qemu-system-aarch64", "ttyAMA0", {"-M", "virt", "-cpu", "cortex-a57"}, "qemu-system-arm"};
+  return a;
+}
+bool native(const Arch& a) {
+  int rc = 0;
+  std::string out = run("dpkg --print-architecture", &rc);
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return rc == 0 && out == a.deb;
+}
 
 int skip(const std::string& why) {
   std::printf("SKIPPED: %s\n", why.c_str());
@@ -84,22 +131,49 @@ std::string static_busybox() {
     if (fs::exists(b) && statically_linked(b)) return b;
   return "";
 }
-std::string missing_tools() {
-  if (!have("qemu-system-x86_64")) return "qemu-system-x86_64 not installed (apt-get install qemu-system-x86)";
+std::string missing_tools(const Arch& arch) {
+  if (!have(arch.qemu.c_str())) return arch.qemu + " not installed (apt-get install " + arch.qemu_package + ")";
   if (!have("cpio")) return "cpio not installed";
-  if (static_busybox().empty()) return "a static busybox is needed (apt-get install busybox-static)";
+  if (!have("apt-get") || !have("dpkg-deb")) return "apt-get and dpkg-deb are needed to fetch the kernel";
+  // A foreign architecture's busybox is fetched with packages().
+  if (native(arch) && static_busybox().empty()) return "a static busybox is needed (apt-get install busybox-static)";
   return "";
 }
 
-// Cache layout: <cache>/vmlinuz-6.1.0-N-amd64, <cache>/modules/<file>.ko and
+bool packages(const fs::path& cache, const std::vector<std::string>& names, const fs::path& root, std::string* why,
+              const Arch& arch) {
+  std::string list;
+  for (const auto& n : names) list += " " + n;
+  const fs::path stamp = root / ".fixel-packages";
+  if (fs::exists(stamp) && slurp(stamp) == list) return true;
+  std::string opts;
+  if (!apt_options(arch, cache, &opts, why)) return false;
+  const fs::path debs = cache / "debs";
+  fs::remove_all(debs);
+  fs::remove_all(root);
+  fs::create_directories(debs);
+  int rc = 0;
+  const std::string dl = run("cd " + quoted(debs) + " && apt-get" + opts + " download" + list, &rc);
+  if (rc != 0) { *why = "apt-get download" + list + " (" + arch.deb + ") failed: " + dl.substr(0, 400); return false; }
+  for (const auto& e : fs::directory_iterator(debs)) {
+    const std::string out = run("dpkg-deb -x " + quoted(e.path()) + " " + quoted(root), &rc);
+    if (rc != 0) { *why = "dpkg-deb -x " + e.path().filename().string() + ": " + out.substr(0, 200); return false; }
+  }
+  fs::remove_all(debs);
+  std::ofstream(stamp) << list;
+  return true;
+}
+
+// Cache layout: <cache>/vmlinuz-6.1.0-N-<arch>, <cache>/modules/<file>.ko and
 // <cache>/modules/<name>.load (the files to insmod for <name>, in order).
-bool kernel(const fs::path& cache, const std::vector<std::string>& modules, Kernel* k, std::string* why) {
+bool kernel(const fs::path& cache, const std::vector<std::string>& modules, Kernel* k, std::string* why,
+            const Arch& arch) {
   fs::create_directories(cache / "modules");
   const auto cached = [&] {
     k->vmlinuz.clear();
     k->modules.clear();
     for (const auto& e : fs::directory_iterator(cache))
-      if (is_vmlinuz(e.path())) k->vmlinuz = e.path().string();
+      if (is_vmlinuz(e.path(), arch)) k->vmlinuz = e.path().string();
     if (k->vmlinuz.empty()) return false;
     for (const auto& m : modules) {
       const fs::path load = cache / "modules" / (module_key(m) + ".load");
@@ -115,11 +189,14 @@ bool kernel(const fs::path& cache, const std::vector<std::string>& modules, Kern
   };
   if (cached()) return true;
   int rc = 0;
-  const std::string deps = run("apt-cache depends linux-image-amd64", &rc);
+  std::string opts;
+  if (!apt_options(arch, cache, &opts, why)) return false;
+  const std::string meta = "linux-image-" + arch.deb;
+  const std::string deps = run("apt-cache" + opts + " depends " + meta, &rc);
   const auto at = deps.find("linux-image-6.1.0-");
-  if (rc != 0 || at == std::string::npos) { *why = "apt-cache does not know linux-image-amd64"; return false; }
+  if (rc != 0 || at == std::string::npos) { *why = "apt-cache does not know " + meta; return false; }
   const std::string pkg = deps.substr(at, deps.find_first_of(" \n", at) - at);
-  const std::string dl = run("cd '" + cache.string() + "' && apt-get download " + pkg, &rc);
+  const std::string dl = run("cd " + quoted(cache) + " && apt-get" + opts + " download " + pkg, &rc);
   if (rc != 0) { *why = "apt-get download " + pkg + " failed: " + dl.substr(0, 300); return false; }
   const fs::path root = cache / "root";
   for (const auto& e : fs::directory_iterator(cache)) {
@@ -133,7 +210,7 @@ bool kernel(const fs::path& cache, const std::vector<std::string>& modules, Kern
   std::map<std::string, fs::path> ko;
   std::string found;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (is_vmlinuz(e.path())) found = e.path().string();
+    if (is_vmlinuz(e.path(), arch)) found = e.path().string();
     if (e.path().extension() == ".ko") ko[module_key(e.path().stem().string())] = e.path();
   }
   if (found.empty()) { *why = "no vmlinuz in " + pkg; return false; }
@@ -200,15 +277,18 @@ bool shared_libraries(const fs::path& program, std::vector<std::pair<fs::path, s
 }
 
 Vm::Vm(const fs::path& work, const std::string& vmlinuz, const fs::path& initrd, const std::string& append,
-       const std::vector<std::string>& extra)
+       const std::vector<std::string>& extra, const Arch& arch)
     : serial_(work / "serial.log"), sock_((work / "monitor.sock").string()) {
   fs::remove(serial_);
   fs::remove(sock_);
   t0_ns_ = now_ns();
-  std::vector<std::string> args = {"qemu-system-x86_64", "-m", "256", "-display", "none", "-no-reboot",
-                                   "-kernel", vmlinuz, "-initrd", initrd.string(), "-append", append,
-                                   "-serial", "file:" + serial_.string(),
-                                   "-monitor", "unix:" + sock_ + ",server=on,wait=off"};
+  std::vector<std::string> args = {arch.qemu};
+  args.insert(args.end(), arch.machine.begin(), arch.machine.end());
+  const std::vector<std::string> common = {"-m", "256", "-display", "none", "-no-reboot",
+                                           "-kernel", vmlinuz, "-initrd", initrd.string(), "-append", append,
+                                           "-serial", "file:" + serial_.string(),
+                                           "-monitor", "unix:" + sock_ + ",server=on,wait=off"};
+  args.insert(args.end(), common.begin(), common.end());
   args.insert(args.end(), extra.begin(), extra.end());
   pid_ = fork();
   if (pid_ == 0) {

@@ -1,13 +1,17 @@
 // boards/common/qemu_vm.hpp - what the real-kernel tests share.
 //
 // Owns: the test verdicts (exit 0 / 1 / 77 = "not run", CTest's
-// SKIP_RETURN_CODE), the tool checks (qemu-system-x86_64, cpio, a static
-// busybox), Debian's linux-image-6.1.0-*-amd64 fetched with `apt-get
+// SKIP_RETURN_CODE), the guest architectures (amd64 under qemu-system-x86_64,
+// arm64 under qemu-system-aarch64 -M virt), the tool checks (qemu, cpio, a
+// static busybox), Debian's linux-image-6.1.0-*-<arch> fetched with `apt-get
 // download` and cached in the build tree (vmlinuz and, on request, a few
 // modules with their dependencies in load order, read from each module's
-// .modinfo `depends=`), the busybox initramfs, and one qemu-system-x86_64
-// run with its serial console in a file and its monitor on a socket.
-// Used by boards/fbdev/qemu_fbdev_test.cpp and boards/usb/vm/qemu_gud_test.cpp.
+// .modinfo `depends=`), other packages of a foreign architecture fetched the
+// same way (a private apt configuration in the cache: the system's apt and
+// dpkg are not touched), the busybox initramfs, and one qemu run with its
+// serial console in a file and its monitor on a socket.
+// Used by boards/fbdev/qemu_fbdev_test.cpp, boards/usb/vm/qemu_gud_test.cpp
+// and boards/spidev-gpiod/vm/qemu_gpiod_test.cpp.
 #pragma once
 #include <sys/types.h>
 
@@ -27,7 +31,21 @@ bool have(const char* prog);
 std::string slurp(const std::filesystem::path& p);
 bool statically_linked(const std::filesystem::path& p);
 // Empty when there is no tool problem, else why the test cannot run (a skip).
-std::string missing_tools();
+
+// A guest architecture: Debian's name for it, the qemu that runs it and how.
+struct Arch {
+  std::string deb;                    // "amd64", "arm64": the kernel is linux-image-<deb>
+  std::string qemu;                   // "qemu-system-x86_64"
+  std::string console;                // the serial console's tty ("ttyS0")
+  std::vector<std::string> machine;   // qemu arguments before the common ones
+  std::string qemu_package;           // what provides `qemu`, for the skip message
+};
+const Arch& amd64();
+const Arch& arm64();  // -M virt, Cortex-A57: PL011 console, PL061 GPIO
+// True when `a` is the architecture this machine's dpkg installs.
+bool native(const Arch& a);
+
+std::string missing_tools(const Arch& arch = amd64());
 std::string static_busybox();  // its path, empty when none
 
 struct Kernel {
@@ -37,7 +55,15 @@ struct Kernel {
 // Finds or fetches the kernel into `cache`; `modules` are module names
 // ("dummy_hcd"), '-' and '_' alike. False with *why set when unavailable.
 bool kernel(const std::filesystem::path& cache, const std::vector<std::string>& modules, Kernel* k,
-            std::string* why);
+            std::string* why, const Arch& arch = amd64());
+
+// `apt-get download`s `packages` ("name" or "name/suite") of `arch` into
+// `cache` and extracts them all into `root` (cached: done once, a stamp file
+// remembers the list). For a foreign architecture apt reads a private
+// configuration under `cache` (sources: Debian 12, its updates, security and
+// backports). False with *why set when a package cannot be had.
+bool packages(const std::filesystem::path& cache, const std::vector<std::string>& packages,
+              const std::filesystem::path& root, std::string* why, const Arch& arch = amd64());
 
 // `root`/init is `init_script`; files are (source, path inside root); every
 // listed busybox applet becomes a /bin symlink. Written to `out` (newc cpio).
@@ -53,9 +79,10 @@ bool shared_libraries(const std::filesystem::path& program,
 
 class Vm {
  public:
-  // Boots `vmlinuz` + `initrd` with `append`; extra qemu arguments after the defaults.
+  // Boots `vmlinuz` + `initrd` with `append` on `arch`'s qemu; extra qemu
+  // arguments after the defaults (e.g. "-dtb", a file).
   Vm(const std::filesystem::path& work, const std::string& vmlinuz, const std::filesystem::path& initrd,
-     const std::string& append, const std::vector<std::string>& extra);
+     const std::string& append, const std::vector<std::string>& extra, const Arch& arch = amd64());
   ~Vm() { stop(); }
   bool started() const { return pid_ > 0; }
   // Waits until the serial log holds one of `markers`; returns the marker

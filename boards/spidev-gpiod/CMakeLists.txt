@@ -25,3 +25,16 @@ if(FIXEL_WITH_GPIOD AND FIXEL_TESTS)
                    -DWORK=${CMAKE_BINARY_DIR}/gpiod-v2 -P ${CMAKE_CURRENT_SOURCE_DIR}/gpiod-v2-check.cmake)
   set_tests_properties(driver.gpiod_v2 PROPERTIES LABELS driver SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 240)
 endif()
+
+# driver.gpiod_qemu: gpiod_lines.cpp (v1 and v2) against a real kernel: Debian's
+# arm64 kernel under qemu-system-aarch64 -M virt (PL061 GPIO); the guest is
+# cross-built at test time with aarch64-linux-gnu-g++ against Debian's arm64
+# libgpiod, fetched into the build tree (vm/arm64_guest.hpp).
+add_executable(fixel-gpiod-qemu-test vm/qemu_gpiod_test.cpp vm/arm64_guest.cpp)
+target_compile_options(fixel-gpiod-qemu-test PRIVATE ${FIXEL_HOST_FLAGS})
+target_link_libraries(fixel-gpiod-qemu-test PRIVATE fixel_board_common)
+if(FIXEL_TESTS)
+  add_test(NAME driver.gpiod_qemu
+           COMMAND fixel-gpiod-qemu-test ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/arm64-qemu)
+  set_tests_properties(driver.gpiod_qemu PROPERTIES LABELS driver SKIP_RETURN_CODE 77 TIMEOUT 240)
+endif()
