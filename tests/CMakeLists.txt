@@ -49,6 +49,9 @@ foreach(label unit accuracy image driver qemu fuzz packaging rp2040 bake)
   endforeach()
 endforeach()
 
+# Real-kernel tests that need the simulators (not Catch2: they report "not run" themselves).
+add_subdirectory(driver/vm)
+
 # The version the CMake package carries is the one the library reports.
 if(TARGET test_unit_version)
   target_compile_definitions(test_unit_version PRIVATE FIXEL_PROJECT_VERSION="${PROJECT_VERSION}")

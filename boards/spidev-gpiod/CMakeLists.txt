@@ -30,11 +30,19 @@ endif()
 # arm64 kernel under qemu-system-aarch64 -M virt (PL061 GPIO); the guest is
 # cross-built at test time with aarch64-linux-gnu-g++ against Debian's arm64
 # libgpiod, fetched into the build tree (vm/arm64_guest.hpp).
-add_executable(fixel-gpiod-qemu-test vm/qemu_gpiod_test.cpp vm/arm64_guest.cpp)
+# fixel_board_arm64_vm: that part shared with driver.spidev_qemu (tests/driver/vm/).
+add_library(fixel_board_arm64_vm STATIC vm/arm64_guest.cpp vm/pl061_trace.cpp)
+target_include_directories(fixel_board_arm64_vm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_options(fixel_board_arm64_vm PRIVATE ${FIXEL_HOST_FLAGS})
+target_link_libraries(fixel_board_arm64_vm PUBLIC fixel_board_common)
+add_executable(fixel-gpiod-qemu-test vm/qemu_gpiod_test.cpp)
 target_compile_options(fixel-gpiod-qemu-test PRIVATE ${FIXEL_HOST_FLAGS})
-target_link_libraries(fixel-gpiod-qemu-test PRIVATE fixel_board_common)
+target_link_libraries(fixel-gpiod-qemu-test PRIVATE fixel_board_arm64_vm)
 if(FIXEL_TESTS)
   add_test(NAME driver.gpiod_qemu
-           COMMAND fixel-gpiod-qemu-test ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/arm64-qemu)
-  set_tests_properties(driver.gpiod_qemu PROPERTIES LABELS driver SKIP_RETURN_CODE 77 TIMEOUT 240)
+           COMMAND fixel-gpiod-qemu-test ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/arm64-qemu/cache
+                   ${CMAKE_BINARY_DIR}/arm64-qemu/gpiod)
+  # The lock: driver.spidev_qemu fills the same kernel and package cache.
+  set_tests_properties(driver.gpiod_qemu PROPERTIES LABELS driver SKIP_RETURN_CODE 77 TIMEOUT 240
+                       RESOURCE_LOCK arm64_qemu_cache)
 endif()
