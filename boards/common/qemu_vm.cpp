@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <sys/wait.h>
@@ -51,8 +52,9 @@ std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
 // The options that make apt-get / apt-cache work on `a`'s packages: none for
 // the native architecture; else a private configuration under `cache`/apt
-// (sources, lists, archives, no dpkg status, no lock), updated once.
-bool apt_options(const Arch& a, const fs::path& cache, std::string* opts, std::string* why) {
+// (sources, lists, archives, no dpkg status, no lock), updated once, or
+// again when `refresh` (a cached list may name a version the mirror dropped).
+bool apt_options(const Arch& a, const fs::path& cache, bool refresh, std::string* opts, std::string* why) {
   opts->clear();
   if (native(a)) return true;
   const fs::path apt = fs::absolute(cache) / "apt";
@@ -67,7 +69,7 @@ bool apt_options(const Arch& a, const fs::path& cache, std::string* opts, std::s
   for (const char* suite : {"bookworm", "bookworm-updates", "bookworm-backports"})
     sources += key + "http://deb.debian.org/debian " + suite + " main\n";
   sources += key + "http://deb.debian.org/debian-security bookworm-security main\n";
-  if (slurp(apt / "updated") == sources) return true;  // lists fetched for these sources
+  if (!refresh && slurp(apt / "updated") == sources) return true;  // lists fetched for these sources
   for (const char* d : {"lists/partial", "cache/archives/partial", "sources.list.d"}) fs::create_directories(apt / d);
   std::ofstream(apt / "sources.list") << sources;
   int rc = 0;
@@ -146,14 +148,17 @@ bool packages(const fs::path& cache, const std::vector<std::string>& names, cons
   for (const auto& n : names) list += " " + n;
   const fs::path stamp = root / ".fixel-packages";
   if (fs::exists(stamp) && slurp(stamp) == list) return true;
-  std::string opts;
-  if (!apt_options(arch, cache, &opts, why)) return false;
+  std::string opts, dl;
   const fs::path debs = cache / "debs";
-  fs::remove_all(debs);
   fs::remove_all(root);
-  fs::create_directories(debs);
-  int rc = 0;
-  const std::string dl = run("cd " + quoted(debs) + " && apt-get" + opts + " download" + list, &rc);
+  int rc = 1;
+  for (int attempt = 0; attempt < 2 && rc != 0; ++attempt) {  // the second with fresh lists
+    if (!apt_options(arch, cache, attempt > 0, &opts, why)) return false;
+    fs::remove_all(debs);
+    fs::create_directories(debs);
+    dl = run("cd " + quoted(debs) + " && apt-get" + opts + " download" + list, &rc);
+    if (native(arch)) break;  // the system's lists are not ours to refresh
+  }
   if (rc != 0) { *why = "apt-get download" + list + " (" + arch.deb + ") failed: " + dl.substr(0, 400); return false; }
   for (const auto& e : fs::directory_iterator(debs)) {
     const std::string out = run("dpkg-deb -x " + quoted(e.path()) + " " + quoted(root), &rc);
@@ -188,15 +193,18 @@ bool kernel(const fs::path& cache, const std::vector<std::string>& modules, Kern
     return true;
   };
   if (cached()) return true;
-  int rc = 0;
-  std::string opts;
-  if (!apt_options(arch, cache, &opts, why)) return false;
+  int rc = 1;
+  std::string opts, pkg, dl;
   const std::string meta = "linux-image-" + arch.deb;
-  const std::string deps = run("apt-cache" + opts + " depends " + meta, &rc);
-  const auto at = deps.find("linux-image-6.1.0-");
-  if (rc != 0 || at == std::string::npos) { *why = "apt-cache does not know " + meta; return false; }
-  const std::string pkg = deps.substr(at, deps.find_first_of(" \n", at) - at);
-  const std::string dl = run("cd " + quoted(cache) + " && apt-get" + opts + " download " + pkg, &rc);
+  for (int attempt = 0; attempt < 2 && rc != 0; ++attempt) {  // the second with fresh lists
+    if (!apt_options(arch, cache, attempt > 0, &opts, why)) return false;
+    const std::string deps = run("apt-cache" + opts + " depends " + meta, &rc);
+    const auto at = deps.find("linux-image-6.1.0-");
+    if (rc != 0 || at == std::string::npos) { *why = "apt-cache does not know " + meta; return false; }
+    pkg = deps.substr(at, deps.find_first_of(" \n", at) - at);
+    dl = run("cd " + quoted(cache) + " && apt-get" + opts + " download " + pkg, &rc);
+    if (native(arch)) break;  // the system's lists are not ours to refresh
+  }
   if (rc != 0) { *why = "apt-get download " + pkg + " failed: " + dl.substr(0, 300); return false; }
   const fs::path root = cache / "root";
   for (const auto& e : fs::directory_iterator(cache)) {
@@ -293,6 +301,7 @@ Vm::Vm(const fs::path& work, const std::string& vmlinuz, const fs::path& initrd,
   pid_ = fork();
   if (pid_ == 0) {
     setpgid(0, 0);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // no qemu left running when the test is killed (a CTest timeout)
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
