@@ -165,14 +165,18 @@ Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept {
   return normalize_wide(v, big);
 }
 
-UQ4_28 depth_q28(const Viewport& vp, Q16_16 w) noexcept {
-  if (w.raw <= vp.near_plane.raw) return UQ4_28::one();
+// The raw quotient, typed once by depth_q28 (returning the typed value from each branch here
+// cost Cortex-M0 -Os two bytes).
+static uint32_t depth_raw(const Viewport& vp, Q16_16 w) noexcept {
+  if (w.raw <= vp.near_plane.raw) return 1u << 28;
   // near < w, so the quotient is < 2^28: the 32-bit-operand division applies when near > 0.
   const int64_t z = vp.near_plane.raw > 0
                         ? udiv64_32(static_cast<uint64_t>(vp.near_plane.raw) << 28, static_cast<uint32_t>(w.raw))
                         : (int64_t{vp.near_plane.raw} << 28) / w.raw;
-  return UQ4_28::from_raw(z < 1 ? 1u : static_cast<uint32_t>(z));
+  return z < 1 ? 1u : static_cast<uint32_t>(z);
 }
+
+UQ4_28 depth_q28(const Viewport& vp, Q16_16 w) noexcept { return UQ4_28::from_raw(depth_raw(vp, w)); }
 
 bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out, bool with_depth) noexcept {
   const int32_t w = eye.z.raw == INT32_MIN ? INT32_MAX : -eye.z.raw;  // no overflow
@@ -187,7 +191,7 @@ bool project(const Viewport& vp, Vec3<Q16_16> eye, ScreenVertex* out, bool with_
     return false;
   out->x_q4 = static_cast<int32_t>(sx);
   out->y_q4 = static_cast<int32_t>(sy);
-  out->z = with_depth ? depth_q28(vp, Q16_16::from_raw(w)) : UQ4_28::zero();
+  out->z.raw = with_depth ? depth_q28(vp, Q16_16::from_raw(w)).raw : 0u;
   return true;
 }
 

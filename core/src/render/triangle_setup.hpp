@@ -111,9 +111,9 @@ __attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
     const uint32_t gv = of.vbase + tri.v[k];
     const CachedVertex& c = f.cache[gv];
     const ShadeSlot* s = cached ? shade_slot(f, gv) : nullptr;
-    if (s != nullptr && s->tag == shade_tag(gv)) return {c.x_q4, c.y_q4, s->z};
+    if (s != nullptr && s->tag == shade_tag(gv)) return {c.x_q4, c.y_q4, {s->z.raw}};
     const Q16_16 w = Q16_16::from_raw(-eye_depth(of.xf, mesh.positions[tri.v[k]]).raw);
-    return {c.x_q4, c.y_q4, depth_q28(f.vp, w)};
+    return {c.x_q4, c.y_q4, {depth_q28(f.vp, w).raw}};
   };
   const ScreenVertex sv[3] = {screen_vertex(0), screen_vertex(1), screen_vertex(2)};
   // Oriented (area2 > 0): a front face has vertices 1 and 2 swapped. The weights say which
