@@ -1097,7 +1097,7 @@ bool refuse(RenderStats& st, FrameLimit why, uint32_t value = 0, uint32_t needed
 // Is the scene renderable on the target (within the limits, if given)? If not, the stats say
 // why (refuse).
 bool scene_valid(const Scene& s, const RenderTarget& t, const RendererLimits* l, RenderStats& st) noexcept {
-  if (t.width == 0 || t.height == 0 || t.band_lines == 0) return refuse(st, FrameLimit::target);
+  if (t.width == 0 || t.height == 0 || t.band_lines == 0 || !band_set_valid(t.bands)) return refuse(st, FrameLimit::target);
   if (static_cast<int>(t.format) >= kPixelFormatCount) return refuse(st, FrameLimit::target);  // not a PixelFormat
   if (!pixel_format_compiled_in(t.format))
     return refuse(st, FrameLimit::format_compiled_out, 0, static_cast<uint32_t>(t.format));
@@ -1204,6 +1204,7 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   info.format = target.format;
   info.max_band_lines = target.band_lines;
   info.stride = line_bytes(target.format, target.width);
+  info.bands = target.bands;
   f.stride = info.stride;
 
   uint8_t* base = arena_;
@@ -1248,6 +1249,7 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   const int32_t band = target.band_lines;
   int32_t band_start = 0;
   uint8_t* out = f.band;  // the band being rendered (band_buffer)
+  BandCursor bands(target.bands);  // a band not in the set: walked, not shaded, not sent
   for (int32_t y = 0; y < f.vp.height; ++y) {
     if (y == f.band_end) collect_band(f, y, 0);
     for (;;) {
@@ -1256,17 +1258,22 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
       if (f.row_more == 0) break;
       collect_band(f, y, f.row_more);  // the next part of this row's triangles
     }
-    if (y == band_start && !band_buffer(sink, f, band_start, band, &out)) return false;
-    uint8_t* line = out + static_cast<size_t>(y - band_start) * f.stride;
+    if (bands.mine() && y == band_start && !band_buffer(sink, f, band_start, band, &out)) return false;
+    uint8_t* line = (bands.mine() ? out : f.band) + static_cast<size_t>(y - band_start) * f.stride;
+    const uint32_t covered = st.pixels_covered, shaded = st.pixels_shaded;  // see the else branch
     if (!f.crowded || !render_crowded_row(f, y, line)) {
       if (static_cast<uint32_t>(f.n_act) > st.active_peak) st.active_peak = static_cast<uint32_t>(f.n_act);
-      render_row(f, y, line);
+      if (bands.mine()) render_row(f, y, line);
       advance_row(f, y + 1);
+    } else if (!bands.mine()) {  // a crowded row not in the set: rendered (scratch), not counted
+      st.pixels_covered = covered;
+      st.pixels_shaded = shaded;
     }
     if (y - band_start + 1 == band || y + 1 == f.vp.height) {
       const uint16_t count = static_cast<uint16_t>(y - band_start + 1);
-      if (!sink.write_lines(static_cast<uint16_t>(band_start), count, out)) return sink_abort(sink, st);
+      if (bands.mine() && !sink.write_lines(static_cast<uint16_t>(band_start), count, out)) return sink_abort(sink, st);
       band_start = y + 1;
+      bands.next();
     }
   }
   sink.end_frame(true);

@@ -5,6 +5,8 @@
 //
 // Protocol, per frame: begin_frame(info) once; then write_lines() for bands in increasing y
 // that exactly tile rows 0..height-1 (band height <= info.max_band_lines); then end_frame().
+// A renderer with a band set (band_split.hpp) sends only the bands of info.bands, still in
+// increasing y; the bands in between are another renderer's.
 // The data pointer is valid only during the call: a sink that needs the pixels later copies
 // them. A sink returns false to abort the frame (e.g. a transport error); the renderer then
 // stops, calls end_frame(false) and reports the abort in its stats.
@@ -23,6 +25,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "fixel/band_split.hpp"
 #include "fixel/pixel_format.hpp"
 
 namespace fixel {
@@ -33,6 +36,7 @@ struct FrameInfo {
   PixelFormat format = PixelFormat::rgb565_be;
   uint16_t max_band_lines = 1;  // largest `count` write_lines will be called with
   size_t stride = 0;            // bytes between consecutive lines of a band (>= line_bytes)
+  BandSet bands{};              // the bands this sink receives (band_split.hpp); all by default
 };
 
 class LineSink {

@@ -55,6 +55,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "fixel/band_split.hpp"
 #include "fixel/framebuffer.hpp"  // convenience: the full-frame target
 #include "fixel/line_sink.hpp"
 #include "fixel/raster_triangle.hpp"
@@ -70,6 +71,7 @@ struct RenderTarget {
   bool dither = false;       // 4x4 ordered dithering for formats of 16 bits or fewer
   uint16_t band_lines = 1;   // lines per write_lines call (band mode for DMA), >= 1
   bool affine = false;       // screen-linear interpolation instead of perspective-correct
+  BandSet bands{};           // the bands this renderer draws (band_split.hpp); all by default
 };
 
 struct RendererLimits {

@@ -2,7 +2,9 @@
 // pick a cheaper method per target (fixed.hpp, recip.hpp, the span loop). Every method gives
 // the same integers, so images stay bit-identical between host and MCU; only the cost differs.
 // Owns the feature macros below and the bit-count intrinsics every part of the core uses
-// (clz32, clz64, even_clz32): nothing else in core/ calls __builtin_clz.
+// (clz32, clz64, even_clz32): nothing else in core/ calls __builtin_clz. Also the memory
+// barrier and the shared-word accesses between cores (FIXEL_MEMORY_BARRIER, shared_load,
+// shared_store) that band_merge.hpp builds on.
 #pragma once
 
 #include <stdint.h>
@@ -45,7 +47,37 @@
 #define FIXEL_64BIT 0
 #endif
 
+// A full memory barrier between cores: every load and store before it is observed by the other
+// core before any after it. DMB on ARMv6-M (RP2040's M0+), ARMv7-M and ARMv8-M (M33), FENCE on
+// RISC-V, the compiler's fence elsewhere (the host); on older ARM cores (ARM926, single core)
+// only the compiler is stopped from reordering. A port with other needs defines it first.
+#ifndef FIXEL_MEMORY_BARRIER
+#if defined(__ARM_ARCH) && (__ARM_ARCH >= 7 || defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__))
+#define FIXEL_MEMORY_BARRIER() __asm__ volatile("dmb" ::: "memory")
+#elif defined(__ARM_ARCH)
+#define FIXEL_MEMORY_BARRIER() __asm__ volatile("" ::: "memory")
+#elif defined(__riscv)
+#define FIXEL_MEMORY_BARRIER() __asm__ volatile("fence rw, rw" ::: "memory")
+#else
+#define FIXEL_MEMORY_BARRIER() __atomic_thread_fence(__ATOMIC_SEQ_CST)
+#endif
+#endif
+
 namespace fixel {
+
+// A 32-bit word that two cores share: shared_store publishes (everything written before it is
+// visible to a core that then reads the new value), shared_load acquires (what it reads after
+// is at least as new as what the writer published). An aligned word load or store is a single
+// LDR/STR on every target (no lock, no library call); the barrier gives the order.
+inline uint32_t shared_load(const uint32_t* p) noexcept {
+  const uint32_t v = __atomic_load_n(p, __ATOMIC_RELAXED);
+  FIXEL_MEMORY_BARRIER();
+  return v;
+}
+inline void shared_store(uint32_t* p, uint32_t v) noexcept {
+  FIXEL_MEMORY_BARRIER();
+  __atomic_store_n(p, v, __ATOMIC_RELAXED);
+}
 
 // Leading zeros of a non-zero x by a shift search: the value of the CLZ instruction,
 // inline, for cores without one (FIXEL_NO_CLZ; there __builtin_clz is a __clzsi2 call). Three
