@@ -13,7 +13,7 @@ include(ExternalProject)
 # other sub-build is soft float.
 # cortex-m0-min is the minimal configuration of fixel/config.hpp (Gouraud, RGB565, one light)
 # at -Os, only the micro:bit line app: its size and its S1 frame are tested (tests/qemu).
-set(FIXEL_ARM_TARGETS cortex-m0 cortex-m3 cortex-m4 arm926ej-s cortex-m0-o2 cortex-m4f cortex-m0-min)
+set(FIXEL_ARM_TARGETS cortex-m0 cortex-m3 cortex-m4 arm926ej-s cortex-m0-o2 cortex-m4f cortex-m0-min cortex-m33)
 set(_bt_cortex-m0 MinSizeRel)
 set(_bt_cortex-m3 Release)
 set(_bt_cortex-m4 Release)
@@ -26,6 +26,12 @@ set(_cpu_cortex-m4f cortex-m4)
 set(_fpu_cortex-m4f fpv4-sp-d16)
 set(_abi_cortex-m4f hard)
 set(_core_only_cortex-m4f ON)
+# cortex-m33: the two-core S1 on mps2-an521 (firmware/dual_core) only, at -O2, without the
+# DSP extension: QEMU's SSE-200 gives core 0 neither DSP nor FPU (armsse.c CPU0_DSP), and both
+# cores run the same image.
+set(_bt_cortex-m33 Release)
+set(_cpu_cortex-m33 cortex-m33+nodsp)
+set(_apps_cortex-m33 dual_core)
 set(_bt_cortex-m0-min MinSizeRel)
 set(_cpu_cortex-m0-min cortex-m0)
 set(_apps_cortex-m0-min lines_scene)

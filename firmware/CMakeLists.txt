@@ -17,9 +17,11 @@ set(_fw_cpus_lm3s6965evb cortex-m3)
 set(_fw_cpus_microbit cortex-m0)
 set(_fw_cpus_mps2 cortex-m0 cortex-m3 cortex-m4)
 set(_fw_cpus_versatilepb arm926ej-s)
+# mps2-an521: the SSE-200's two Cortex-M33 (firmware/dual_core), without DSP (core 0 has none).
+set(_fw_cpus_an521 cortex-m33+nodsp)
 # QEMU riscv32 virt (-bios none), RV32IMC code: line stream, benchmark, instret counting.
 set(_fw_cpus_riscv_virt rv32imc)
-set(FIXEL_FW_BOARDS lm3s6965evb microbit mps2 versatilepb riscv_virt)
+set(FIXEL_FW_BOARDS lm3s6965evb microbit mps2 an521 versatilepb riscv_virt)
 # The core this sub-build compiles for: the ARM -mcpu or the RISC-V -march.
 if(CMAKE_SYSTEM_PROCESSOR STREQUAL "riscv32")
   set(FIXEL_FW_CPU ${FIXEL_RISCV_ARCH})

@@ -13,7 +13,7 @@ constexpr uint32_t kRendering = 0, kDone = 1, kFailed = 2;  // BandQueue::state_
 // The queue's shared words and slots, for the two sinks below.
 class BandQueueAccess {
  public:
-  enum class Word { frame, head, tail, state, cancel };
+  enum class Word { frame, head, tail, state, cancel, vertices0, vertices1 };
   explicit BandQueueAccess(BandQueue& q) noexcept : q_(q) {}
   uint32_t load(Word w) const noexcept { return shared_load(word(w)); }
   void store(Word w, uint32_t v) noexcept {
@@ -44,6 +44,8 @@ class BandQueueAccess {
       case Word::head: return &q_.head_;
       case Word::tail: return &q_.tail_;
       case Word::state: return &q_.state_;
+      case Word::vertices0: return &q_.vertices0_;
+      case Word::vertices1: return &q_.vertices1_;
       case Word::cancel: break;
     }
     return &q_.cancel_;
@@ -60,6 +62,17 @@ void BandQueue::start_frame() noexcept {
   state_ = kRendering;
   cancel_ = 0;
   a.store(Word::frame, frame_ + 1u);  // the barrier publishes the resets with it
+}
+
+bool band_queue_vertex_sync(void* queue, uint16_t index) noexcept {
+  BandQueueAccess a(*static_cast<BandQueue*>(queue));
+  const uint32_t frame = a.load(Word::frame);
+  a.store(index == 0 ? Word::vertices0 : Word::vertices1, frame);  // this part is written
+  for (;;) {
+    if (a.load(index == 0 ? Word::vertices1 : Word::vertices0) == frame) return true;
+    if (index == 0 ? a.load(Word::state) != kRendering : a.cancelled()) return false;
+    a.wait();
+  }
 }
 
 uint32_t BandQueue::await_frame(uint32_t seen) noexcept {
@@ -218,7 +231,12 @@ bool render_band_merged(Renderer& r, const Scene& scene, const RenderTarget& tar
 }
 
 RenderStats combine_band_stats(const RenderStats& a, const RenderStats& b) noexcept {
-  RenderStats c = a;
+  RenderStats c = a;  // the per-frame counts: triangles_in, bad_index, clipped, degenerate
+  c.triangles_drawn = a.triangles_drawn + b.triangles_drawn;  // at the owner of the first row
+  c.zero_normals = a.zero_normals + b.zero_normals;
+  // Every triangle is culled, drawn, a bad index or dropped (render_stats.hpp); culling is
+  // counted per frame and, with compact_cache, at the first row: what is not otherwise counted.
+  c.triangles_culled = a.triangles_in - c.triangles_drawn - a.bad_index - a.capacity_dropped;
   c.pixels_covered = a.pixels_covered + b.pixels_covered;
   c.pixels_shaded = a.pixels_shaded + b.pixels_shaded;
   c.ram_bytes = a.ram_bytes + b.ram_bytes;

@@ -236,15 +236,18 @@ __attribute__((noinline)) bool collect_clipped(Frame& f, const SceneObject& so, 
   return true;
 }
 
-// Every vertex of object o transformed and projected once into the screen cache.
-void project_object(Frame& f, uint16_t o) {
+// Every vertex of object o transformed and projected once into the screen cache (those of
+// the scene's vertices lo .. hi - 1: a VertexShare's part).
+void project_object(Frame& f, uint16_t o, uint32_t lo, uint32_t hi) {
   const SceneObject& so = f.scene->objects[o];
   const Mesh& mesh = *so.mesh;
   const ObjectFrame& of = f.obj[o];
   const bool compact = f.cache_y != nullptr;
   CachedVertex* cache = compact ? nullptr : f.cache + of.vbase;
   int16_t* cache_y = compact ? f.cache_y + of.vbase : nullptr;
-  for (uint32_t v = 0; v < mesh.vertex_count; ++v) {
+  const uint32_t first = lo > of.vbase ? lo - of.vbase : 0;
+  const uint32_t last = hi <= of.vbase ? 0 : hi - of.vbase < mesh.vertex_count ? hi - of.vbase : mesh.vertex_count;
+  for (uint32_t v = first; v < last; ++v) {
     ScreenVertex sv;
     const Vec3<Q16_16> e = eye_position(of.xf, mesh.positions[v]);
     // A saturated eye coordinate sends the triangle to source_pieces, which refuses it.
@@ -1085,6 +1088,32 @@ __attribute__((noinline)) bool render_crowded_row(Frame& f, int32_t y, uint8_t* 
   return true;
 }
 
+// The first row of this renderer's after a jump over other renderers' rows (band_split.hpp):
+// the entries crossing row y are the pending triangles that begin above it, activated at y
+// without counting (their first rows count where they are rendered). False when the pending
+// list does not reach back to row 0 or they do not fit: render_crowded_row rebuilds the row
+// from the triangle list instead.
+bool resume_row(Frame& f, int32_t y) noexcept {
+  if (f.band_begin != 0 || y == 0 || y > f.band_end) return false;
+  clear_slots(f);
+  RenderStats* const real = f.st;
+  f.st = &f.uncounted;
+  f.rescan = true;  // pieces off the row take no slot
+  f.no_room = false;
+  for (uint32_t i = 0; i < f.row_end[y - 1] && !f.no_room; ++i) {
+    const uint32_t g = f.pending[i];
+    uint16_t o = 0;
+    while (o + 1 < f.scene->object_count && f.obj[o + 1].tbase <= g) ++o;
+    const ObjectFrame& of = f.obj[o];
+    const ObjectScan os{&f.scene->objects[o], &of, f.cache != nullptr ? f.cache + of.vbase : nullptr,
+                        f.cache_y != nullptr ? f.cache_y + of.vbase : nullptr};
+    if (may_have_row(os, os.so->mesh->triangles[g - of.tbase], y)) activate(f, g, y);  // most ended above
+  }
+  f.rescan = false;
+  f.st = real;
+  return !f.no_room;
+}
+
 // Records why a frame cannot be rendered; returns false for the caller to return.
 bool refuse(RenderStats& st, FrameLimit why, uint32_t value = 0, uint32_t needed = 0) noexcept {
   st.frame_refused = true;
@@ -1210,8 +1239,10 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   uint8_t* base = arena_;
   while ((reinterpret_cast<uintptr_t>(base) & 7u) != 0) ++base;
   f.obj = reinterpret_cast<ObjectFrame*>(base + lay.objects);
-  f.cache = limits_.compact_cache ? nullptr : reinterpret_cast<CachedVertex*>(base + lay.cache);
-  f.cache_y = limits_.compact_cache ? reinterpret_cast<int16_t*>(base + lay.cache) : nullptr;
+  const VertexShare* share = target.vertices;  // band_split.hpp: a screen cache shared by renderers
+  uint8_t* cache = share != nullptr ? static_cast<uint8_t*>(share->cache) : base + lay.cache;
+  f.cache = limits_.compact_cache ? nullptr : reinterpret_cast<CachedVertex*>(cache);
+  f.cache_y = limits_.compact_cache ? reinterpret_cast<int16_t*>(cache) : nullptr;
   const uint32_t slots = shade_slots(limits_);
   f.shade = slots != 0 ? reinterpret_cast<ShadeSlot*>(base + lay.shade) : nullptr;
   f.shade_mask = slots - 1;
@@ -1242,32 +1273,44 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
     vbase += so.mesh->vertex_count;
     tbase += so.mesh->triangle_count;
   }
-  for (uint16_t o = 0; o < scene.object_count; ++o) project_object(f, o);
+  uint32_t lo = 0, hi = vbase;
+  if (share != nullptr) {
+    if (!vertex_share_valid(*share, vbase, limits_.compact_cache)) return refuse(st, FrameLimit::target);
+    vertex_share_part(*share, vbase, &lo, &hi);
+  }
+  for (uint16_t o = 0; o < scene.object_count; ++o) project_object(f, o, lo, hi);
+  if (share != nullptr && share->sync != nullptr && !share->sync(share->ctx, share->index))
+    return refuse(st, FrameLimit::sink);
   collect_band(f, 0, 0);
 
   if (!sink.begin_frame(info)) return sink_abort(sink, st);
   const int32_t band = target.band_lines;
   int32_t band_start = 0;
   uint8_t* out = f.band;  // the band being rendered (band_buffer)
-  BandCursor bands(target.bands);  // a band not in the set: walked, not shaded, not sent
+  BandCursor bands(target.bands, target.band_lines);  // band_split.hpp: rows not in the set
+  bool jumped = false;
   for (int32_t y = 0; y < f.vp.height; ++y) {
     if (y == f.band_end) collect_band(f, y, 0);
+    if (bands.skip()) {
+      f.crowded = jumped = true;  // nothing activated; rebuilt where ours begin
+    } else if (jumped) {
+      jumped = false;
+      f.crowded = !resume_row(f, y);
+    }
     for (;;) {
+      f.st = bands.mine() ? &st : &f.uncounted;  // their triangles and pixels count elsewhere
       for (uint32_t i = y == f.band_begin ? 0u : f.row_end[y - 1]; i < f.row_end[y]; ++i)
         activate(f, f.pending[i], y);  // nothing once the row is crowded
       if (f.row_more == 0) break;
+      f.st = &st;
       collect_band(f, y, f.row_more);  // the next part of this row's triangles
     }
     if (bands.mine() && y == band_start && !band_buffer(sink, f, band_start, band, &out)) return false;
     uint8_t* line = (bands.mine() ? out : f.band) + static_cast<size_t>(y - band_start) * f.stride;
-    const uint32_t covered = st.pixels_covered, shaded = st.pixels_shaded;  // see the else branch
-    if (!f.crowded || !render_crowded_row(f, y, line)) {
-      if (static_cast<uint32_t>(f.n_act) > st.active_peak) st.active_peak = static_cast<uint32_t>(f.n_act);
+    if (!bands.skip() && (!f.crowded || !render_crowded_row(f, y, line))) {
+      if (static_cast<uint32_t>(f.n_act) > f.st->active_peak) f.st->active_peak = static_cast<uint32_t>(f.n_act);
       if (bands.mine()) render_row(f, y, line);
       advance_row(f, y + 1);
-    } else if (!bands.mine()) {  // a crowded row not in the set: rendered (scratch), not counted
-      st.pixels_covered = covered;
-      st.pixels_shaded = shaded;
     }
     if (y - band_start + 1 == band || y + 1 == f.vp.height) {
       const uint16_t count = static_cast<uint16_t>(y - band_start + 1);
@@ -1275,6 +1318,7 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
       band_start = y + 1;
       bands.next();
     }
+    f.st = &st;
   }
   sink.end_frame(true);
   return true;

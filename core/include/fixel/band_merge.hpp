@@ -18,7 +18,9 @@
 // copy), writes its rows into the slot header and publishes it by advancing `head`; core 0,
 // before each of its own bands and at the end, takes core 1's bands that come before it,
 // hands them to the real sink (copied into the sink's buffer when it offers one) and frees the
-// slot by advancing `tail`. When core 1's renderer returns, it publishes `state` (done or
+// slot by advancing `tail`. With a shared vertex pass (band_split.hpp VertexShare, sync =
+// band_queue_vertex_sync) each core also publishes the frame number once its part of the
+// screen cache is written, and waits for the other's. When core 1's renderer returns, it publishes `state` (done or
 // failed); core 0 sets `cancel` when its side fails. Each of these words has one writer;
 // shared_store / shared_load (target.hpp) order the slot contents before the word that
 // publishes them (DMB on Cortex-M). A core that must wait calls the hooks' wait() in its loop
@@ -49,7 +51,7 @@ class BandQueue {
   static constexpr size_t kHeaderBytes = 4;  // per slot: first row and row count (uint16 each)
 
   // Bytes of storage for `slots` slots of bands up to band_lines lines of `stride` bytes.
-  static size_t storage_bytes(size_t stride, uint16_t band_lines, uint32_t slots) noexcept {
+  static constexpr size_t storage_bytes(size_t stride, uint16_t band_lines, uint32_t slots) noexcept {
     return slots * slot_size(stride * band_lines);
   }
 
@@ -69,7 +71,7 @@ class BandQueue {
 
  private:
   friend class BandQueueAccess;
-  static size_t slot_size(size_t band_bytes) noexcept { return kHeaderBytes + ((band_bytes + 3u) & ~size_t{3}); }
+  static constexpr size_t slot_size(size_t band_bytes) noexcept { return kHeaderBytes + ((band_bytes + 3u) & ~size_t{3}); }
 
   uint8_t* storage_;
   size_t slot_bytes_;
@@ -82,6 +84,7 @@ class BandQueue {
   uint32_t tail_ = 0;    // core 0: bands taken this frame
   uint32_t state_ = 0;   // core 1: 0 rendering, 1 done, 2 failed (BandQueueAccess)
   uint32_t cancel_ = 0;  // core 0: 1 = stop, the merged frame is lost
+  uint32_t vertices0_ = 0, vertices1_ = 0;  // core 0 / 1: frame whose vertex part is written
 };
 
 // Core 1: renders target.bands of the frame into the queue. Returns the renderer's result;
@@ -96,9 +99,18 @@ bool render_band_producer(Renderer& r, const Scene& scene, const RenderTarget& t
 bool render_band_merged(Renderer& r, const Scene& scene, const RenderTarget& target, BandQueue& q,
                         LineSink& sink, RenderStats* stats) noexcept;
 
-// The frame's stats from both renderers': the geometry counts (the same on both) from a,
-// pixel counts and RAM summed, the larger active_peak; a failure of either is the combined
-// one's (the first that is not just the sink's abort, which the other's failure causes).
+// The barrier of a vertex pass shared by the two cores (VertexShare::sync with ctx = the
+// BandQueue, count 2): index 0 is core 0 (render_band_merged's side), 1 is core 1. Returns
+// false when the other side gave the frame up (core 1 finished or failed, core 0 cancelled).
+bool band_queue_vertex_sync(void* queue, uint16_t index) noexcept;
+
+// The frame's stats from both renderers': the per-frame counts (triangles_in, bad_index,
+// triangles_clipped, the same on both) from a; triangles_drawn, zero_normals, the pixel counts
+// and RAM summed (band_split.hpp: a triangle counts where its first row is rendered); culled
+// what remains of triangles_in; the larger active_peak. Equal to the single renderer's stats
+// except zero_normals (which depends on the shading cache's hits) and, with compact_cache,
+// degenerate (a's only). A failure of either is the combined one's (the first that is not
+// just the sink's abort, which the other's failure causes).
 RenderStats combine_band_stats(const RenderStats& a, const RenderStats& b) noexcept;
 
 }  // namespace fixel

@@ -72,6 +72,7 @@ struct RenderTarget {
   uint16_t band_lines = 1;   // lines per write_lines call (band mode for DMA), >= 1
   bool affine = false;       // screen-linear interpolation instead of perspective-correct
   BandSet bands{};           // the bands this renderer draws (band_split.hpp); all by default
+  const VertexShare* vertices = nullptr;  // a vertex pass shared with other renderers (band_split.hpp)
 };
 
 struct RendererLimits {
