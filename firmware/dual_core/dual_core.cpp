@@ -19,7 +19,7 @@
 // with their waits. The counted frames go to a sink that drops the lines (as in firmware/bench);
 // the hashes come from the same frames rendered again into a ChecksumSink. The line
 //   FIXEL DUAL calibrate n=<iterations> expected=<instructions> ticks=<t>
-// gives the instructions per SysTick tick (40 in QEMU 7.2's an521, like an385).
+// gives the instructions per SysTick tick (50 in QEMU 7.2's an521: a 20 MHz SysTick clock).
 #include "fixel/band_merge.hpp"
 #include "fixel/checksum_sink.hpp"
 #include "drop_sink.hpp"

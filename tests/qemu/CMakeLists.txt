@@ -85,6 +85,9 @@ fixel_qemu_test(bench_m0_an385 bench cortex-m0 bench --machine mps2-an385 --labe
 fixel_qemu_test(bench_m0_o2_an385 bench cortex-m0-o2 bench --machine mps2-an385 --label M0-O2)
 fixel_qemu_test(bench_m3_an385 bench cortex-m3 bench --machine mps2-an385 --label M3)
 fixel_qemu_test(bench_m4_an386 bench cortex-m4 bench --machine mps2-an386 --label M4)
+# S1 on one and on both Cortex-M33 of mps2-an521 (band_merge.hpp): the same frame hash as the
+# host's, and at least 1.8x fewer instructions on the critical path (SKIP without the machine).
+fixel_qemu_test(dual_core_an521 dual-core cortex-m33 dual_core --machine mps2-an521 --min-speedup 1.8)
 
 # RV32IMC on qemu-system-riscv32 -M virt, machine mode without firmware (-bios none), on a
 # CPU without the A, F and D extensions, so that an FPU instruction would trap: the same

@@ -12,6 +12,7 @@
 #include "blob_cases.hpp"
 #include "case_util.hpp"
 #include "decode.hpp"
+#include "dual_cases.hpp"
 #include "src/qemu_process.hpp"
 #include "scene_cases.hpp"
 #include "selftest_cases.hpp"
@@ -147,6 +148,7 @@ const std::map<std::string, Case>& cases() {
     add_scene_cases(&m);
     add_selftest_cases(&m);
     add_blob_cases(&m);
+    add_dual_cases(&m);
     return m;
   }();
   return all;
