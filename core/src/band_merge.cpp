@@ -175,7 +175,8 @@ class MergeSink final : public LineSink {
       }
       const uint16_t by = BandQueueAccess::get_u16(a_.header(slot_));
       const uint16_t count = BandQueueAccess::get_u16(a_.header(slot_) + 2);
-      if (by != next_y_ || count == 0 || by + count > y || by + count > info_.height) return false;
+      const uint32_t end = static_cast<uint32_t>(by) + count;  // the row after the band
+      if (by != next_y_ || count == 0 || end > y || end > info_.height) return false;
       const uint8_t* data = a_.data(slot_);
       uint8_t* own = nullptr;
       if (!real_.acquire_lines(by, count, &own)) return false;
