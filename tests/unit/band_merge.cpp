@@ -193,6 +193,14 @@ TEST_CASE("band set: a renderer sends only its bands, in order") {
     if ((y / 7) % 3 == 2) want.push_back(y);  // band y / 7, runs of 1
   CHECK(sink.rows == want);
   CHECK(sink.ended_ok);
+  // Runs of 3 bands in turn between 2: rows 21..41, 63..83, ... (jumped-over stretches).
+  t.bands = {1, 2, 3};
+  RecordingSink runs(t);
+  REQUIRE(c.r.render(s1.scene, t, runs, &c.st));
+  want.clear();
+  for (int y = 0; y < t.height; ++y)
+    if ((y / 7 / 3) % 2 == 1) want.push_back(y);
+  CHECK(runs.rows == want);
 }
 
 TEST_CASE("band set: an invalid set is refused as a bad target") {
