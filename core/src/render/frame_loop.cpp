@@ -18,6 +18,7 @@
 #include "active_list.hpp"
 #include "visibility.hpp"
 #include "crowded_rows.hpp"
+#include "band_resume.hpp"
 #include "scene_check.hpp"
 
 namespace fixel {
@@ -98,13 +99,16 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   info.format = target.format;
   info.max_band_lines = target.band_lines;
   info.stride = line_bytes(target.format, target.width);
+  info.bands = target.bands;
   f.stride = info.stride;
 
   uint8_t* base = arena_;
   while ((reinterpret_cast<uintptr_t>(base) & 7u) != 0) ++base;
   f.obj = reinterpret_cast<ObjectFrame*>(base + lay.objects);
-  f.cache = limits_.compact_cache ? nullptr : reinterpret_cast<CachedVertex*>(base + lay.cache);
-  f.cache_y = limits_.compact_cache ? reinterpret_cast<int16_t*>(base + lay.cache) : nullptr;
+  const VertexShare* share = target.vertices;  // band_split.hpp: a screen cache shared by renderers
+  uint8_t* cache = share != nullptr ? static_cast<uint8_t*>(share->cache) : base + lay.cache;
+  f.cache = limits_.compact_cache ? nullptr : reinterpret_cast<CachedVertex*>(cache);
+  f.cache_y = limits_.compact_cache ? reinterpret_cast<int16_t*>(cache) : nullptr;
   const uint32_t slots = shade_slots(limits_);
   f.shade = slots != 0 ? reinterpret_cast<ShadeSlot*>(base + lay.shade) : nullptr;
   f.shade_mask = slots - 1;
@@ -135,33 +139,52 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
     vbase += so.mesh->vertex_count;
     tbase += so.mesh->triangle_count;
   }
-  for (uint16_t o = 0; o < scene.object_count; ++o) project_object(f, o);
+  uint32_t lo = 0, hi = vbase;
+  if (share != nullptr) {
+    if (!vertex_share_valid(*share, vbase, limits_.compact_cache)) return refuse(st, FrameLimit::target);
+    vertex_share_part(*share, vbase, &lo, &hi);
+  }
+  for (uint16_t o = 0; o < scene.object_count; ++o) project_object(f, o, lo, hi);
+  if (share != nullptr && share->sync != nullptr && !share->sync(share->ctx, share->index))
+    return refuse(st, FrameLimit::sink);
   collect_band(f, 0, 0);
 
   if (!sink.begin_frame(info)) return sink_abort(sink, st);
   const int32_t band = target.band_lines;
   int32_t band_start = 0;
   uint8_t* out = f.band;  // the band being rendered (band_buffer)
+  BandCursor bands(target.bands, target.band_lines);  // band_split.hpp: rows not in the set
+  bool jumped = false;
   for (int32_t y = 0; y < f.vp.height; ++y) {
     if (y == f.band_end) collect_band(f, y, 0);
+    if (bands.skip()) {
+      f.crowded = jumped = true;  // nothing activated; rebuilt where ours begin
+    } else if (jumped) {
+      jumped = false;
+      f.crowded = !resume_row(f, y);
+    }
     for (;;) {
+      f.st = bands.mine() ? &st : &f.uncounted;  // their triangles and pixels count elsewhere
       for (uint32_t i = y == f.band_begin ? 0u : f.row_end[y - 1]; i < f.row_end[y]; ++i)
         activate(f, f.pending[i], y);  // nothing once the row is crowded
       if (f.row_more == 0) break;
+      f.st = &st;
       collect_band(f, y, f.row_more);  // the next part of this row's triangles
     }
-    if (y == band_start && !band_buffer(sink, f, band_start, band, &out)) return false;
-    uint8_t* line = out + static_cast<size_t>(y - band_start) * f.stride;
-    if (!f.crowded || !render_crowded_row(f, y, line)) {
-      if (static_cast<uint32_t>(f.n_act) > st.active_peak) st.active_peak = static_cast<uint32_t>(f.n_act);
-      render_row(f, y, line);
+    if (bands.mine() && y == band_start && !band_buffer(sink, f, band_start, band, &out)) return false;
+    uint8_t* line = (bands.mine() ? out : f.band) + static_cast<size_t>(y - band_start) * f.stride;
+    if (!bands.skip() && (!f.crowded || !render_crowded_row(f, y, line))) {
+      if (static_cast<uint32_t>(f.n_act) > f.st->active_peak) f.st->active_peak = static_cast<uint32_t>(f.n_act);
+      if (bands.mine()) render_row(f, y, line);
       advance_row(f, y + 1);
     }
     if (y - band_start + 1 == band || y + 1 == f.vp.height) {
       const uint16_t count = static_cast<uint16_t>(y - band_start + 1);
-      if (!sink.write_lines(static_cast<uint16_t>(band_start), count, out)) return sink_abort(sink, st);
+      if (bands.mine() && !sink.write_lines(static_cast<uint16_t>(band_start), count, out)) return sink_abort(sink, st);
       band_start = y + 1;
+      bands.next();
     }
+    f.st = &st;
   }
   sink.end_frame(true);
   return true;
