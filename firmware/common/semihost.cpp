@@ -76,6 +76,13 @@ void write_dec(uint32_t v) {
   write(buf + 10 - n, static_cast<size_t>(n));
 }
 
+void write_field(const char* name, uint32_t v) {
+  write(" ");
+  write(name);
+  write("=");
+  write_dec(v);
+}
+
 void write_hex(uint32_t v, int digits) {
   static const char kHex[] = "0123456789abcdef";
   char buf[8];

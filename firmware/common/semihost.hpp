@@ -21,6 +21,8 @@ void write(const char* zstring);
 // Unsigned decimal and fixed-width hex helpers for reports (no printf).
 void write_dec(uint32_t v);
 void write_hex(uint32_t v, int digits);
+// One " name=value" field of a report line (value in decimal).
+void write_field(const char* name, uint32_t v);
 
 // Host files (SYS_OPEN "rb", SYS_FLEN, SYS_READ, SYS_CLOSE), relative to QEMU's working
 // directory: how a run-time input such as a serialized scene reaches the guest.

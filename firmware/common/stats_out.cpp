@@ -5,12 +5,7 @@
 
 namespace fw {
 namespace {
-void kv(const char* k, uint32_t v) {
-  fw::semihost::write(" ");
-  fw::semihost::write(k);
-  fw::semihost::write("=");
-  fw::semihost::write_dec(v);
-}
+void kv(const char* k, uint32_t v) { fw::semihost::write_field(k, v); }
 }  // namespace
 
 void report_stats(const char* name, const fixel::RenderStats& s, bool ok) {

@@ -175,12 +175,6 @@ void measure_both(fixel::Renderer& r0, int m, Split sp, Counts& c) {
   c.covered_both = fixel::combine_band_stats(st0, g_core1_stats).pixels_covered;
 }
 
-void field(const char* name, uint32_t v) {
-  sh::write(" ");
-  sh::write(name);
-  sh::write("=");
-  sh::write_dec(v);
-}
 
 }  // namespace
 
@@ -210,9 +204,9 @@ int main() {
   fw_icount_loop(kCalib);
   bool all = ticks_since(&calib);
   sh::write("FIXEL DUAL calibrate");
-  field("n", kCalib);
-  field("expected", 2 * kCalib);
-  field("ticks", calib);
+  sh::write_field("n", kCalib);
+  sh::write_field("expected", 2 * kCalib);
+  sh::write_field("ticks", calib);
   sh::write("\n");
 
   for (int m = 0; m < 3; ++m)
@@ -229,18 +223,18 @@ int main() {
       measure_both(r0, m, kSplits[k], c);
       sh::write("FIXEL DUAL mode=");
       sh::write(kNames[m]);
-      field("run", kSplits[k].run);
-      field("share", kSplits[k].share ? 1u : 0u);
-      field("single", c.single);
-      field("core0", c.core0);
-      field("core1", c.core1);
-      field("both", c.both);
-      field("hash_single", c.hash_single);
-      field("hash_split", c.hash_split);
-      field("hash_both", c.hash_both);
-      field("covered", c.covered);
-      field("covered_both", c.covered_both);
-      field("ok", c.ok ? 1u : 0u);
+      sh::write_field("run", kSplits[k].run);
+      sh::write_field("share", kSplits[k].share ? 1u : 0u);
+      sh::write_field("single", c.single);
+      sh::write_field("core0", c.core0);
+      sh::write_field("core1", c.core1);
+      sh::write_field("both", c.both);
+      sh::write_field("hash_single", c.hash_single);
+      sh::write_field("hash_split", c.hash_split);
+      sh::write_field("hash_both", c.hash_both);
+      sh::write_field("covered", c.covered);
+      sh::write_field("covered_both", c.covered_both);
+      sh::write_field("ok", c.ok ? 1u : 0u);
       sh::write("\n");
       all = all && c.ok && c.hash_both == c.hash_single && c.hash_split == c.hash_single &&
             c.covered_both == c.covered;

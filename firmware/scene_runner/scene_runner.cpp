@@ -34,12 +34,6 @@ int fail(const char* what, uint32_t value, int status) {
   return status;
 }
 
-void field(const char* name, uint32_t v) {
-  sh::write(" ");
-  sh::write(name);
-  sh::write("=");
-  sh::write_dec(v);
-}
 }  // namespace
 
 int main() {
@@ -69,12 +63,12 @@ int main() {
   const bool ok2 = renderer.render(d.scene, d.target, sum, &stats2);
   fw::report_stats("estimate", stats, ok);
   sh::write("FIXEL ESTIMATE");
-  field("instructions", ticks * fw::icount::kInstructionsPerTick);
-  field("ticks", ticks);
-  field("pixels_covered", stats.pixels_covered);
-  field("hash", sum.hash());
-  field("wrapped", wrapped ? 1u : 0u);
-  field("ok", ok && ok2 && sum.complete() ? 1u : 0u);
+  sh::write_field("instructions", ticks * fw::icount::kInstructionsPerTick);
+  sh::write_field("ticks", ticks);
+  sh::write_field("pixels_covered", stats.pixels_covered);
+  sh::write_field("hash", sum.hash());
+  sh::write_field("wrapped", wrapped ? 1u : 0u);
+  sh::write_field("ok", ok && ok2 && sum.complete() ? 1u : 0u);
   sh::write("\n");
   fw::report_memory();
   return ok && ok2 && sum.complete() && !wrapped ? 0 : 26;
