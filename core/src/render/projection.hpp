@@ -10,14 +10,18 @@
 namespace fixel {
 namespace {
 
-void project_object(Frame& f, uint16_t o) {
+// Every vertex of object o transformed and projected once into the screen cache (those of
+// the scene's vertices lo .. hi - 1: a VertexShare's part).
+void project_object(Frame& f, uint16_t o, uint32_t lo, uint32_t hi) {
   const SceneObject& so = f.scene->objects[o];
   const Mesh& mesh = *so.mesh;
   const ObjectFrame& of = f.obj[o];
   const bool compact = f.cache_y != nullptr;
   CachedVertex* cache = compact ? nullptr : f.cache + of.vbase;
   int16_t* cache_y = compact ? f.cache_y + of.vbase : nullptr;
-  for (uint32_t v = 0; v < mesh.vertex_count; ++v) {
+  const uint32_t first = lo > of.vbase ? lo - of.vbase : 0;
+  const uint32_t last = hi <= of.vbase ? 0 : hi - of.vbase < mesh.vertex_count ? hi - of.vbase : mesh.vertex_count;
+  for (uint32_t v = first; v < last; ++v) {
     ScreenVertex sv;
     const Vec3<Q16_16> e = eye_position(of.xf, mesh.positions[v]);
     // A saturated eye coordinate sends the triangle to source_pieces, which refuses it.

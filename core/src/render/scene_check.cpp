@@ -7,7 +7,7 @@ namespace fixel {
 namespace detail {
 
 bool scene_valid(const Scene& s, const RenderTarget& t, const RendererLimits* l, RenderStats& st) noexcept {
-  if (t.width == 0 || t.height == 0 || t.band_lines == 0) return refuse(st, FrameLimit::target);
+  if (t.width == 0 || t.height == 0 || t.band_lines == 0 || !band_set_valid(t.bands)) return refuse(st, FrameLimit::target);
   if (static_cast<int>(t.format) >= kPixelFormatCount) return refuse(st, FrameLimit::target);  // not a PixelFormat
   if (!pixel_format_compiled_in(t.format))
     return refuse(st, FrameLimit::format_compiled_out, 0, static_cast<uint32_t>(t.format));
