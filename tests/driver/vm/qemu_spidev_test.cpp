@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
       "boards/spidev-gpiod/spidev_bus.cpp",         "boards/spidev-gpiod/gpiod_lines.cpp",
       "boards/common/clock.cpp",                    "core/src/display/dcs_panel.cpp",
       "core/src/display/dcs_panels.cpp",            "core/src/display/init_seq.cpp",
-      "core/src/display/panel.cpp",                 "core/src/pixel_format.cpp"};
+      "core/src/display/panel.cpp",                 "core/src/pixel/pixel_format.cpp"};
   if (!arm64_guest::build(src, sources, pk.gpiod_v1, 1, guest, &why)) return fail(why);
 
   std::vector<std::pair<fs::path, std::string>> files = {{guest, "/fixel-spidev-vm-guest"}};
