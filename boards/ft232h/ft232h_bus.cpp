@@ -65,7 +65,9 @@ bool Ft232hBus::setup_mpsse() {
   // Sync: an invalid opcode must come back as 0xFA 0xAA (AN_135 section 5.3).
   const uint8_t bad = mpsse::BAD_COMMAND;
   if (!send(&bad, 1)) return false;
-  uint8_t in[64];
+  // A whole high-speed packet (512 bytes): a smaller buffer overflows when the chip has
+  // more queued than fits, and libusb then fails the read instead of truncating it.
+  uint8_t in[512];
   bool synced = false;
   for (int tries = 0; tries < 8 && !synced; ++tries) {
     int got = 0;

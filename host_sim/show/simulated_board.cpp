@@ -41,7 +41,7 @@ void put_px(PixelFormat f, uint8_t* line, uint32_t x, uint32_t v) {
     case PixelFormat::rgb666:
       line[3 * x] = uint8_t(((v >> 12) & 63) << 2); line[3 * x + 1] = uint8_t(((v >> 6) & 63) << 2); line[3 * x + 2] = uint8_t((v & 63) << 2);
       break;
-    case PixelFormat::xrgb8888: for (int i = 0; i < 4; ++i) line[4 * x + i] = uint8_t(v >> (8 * i)); break;
+    case PixelFormat::xrgb8888: for (uint32_t i = 0; i < 4; ++i) line[4 * x + i] = uint8_t(v >> (8 * i)); break;
     case PixelFormat::grey4:
       line[x / 2] = uint8_t((x & 1) ? ((line[x / 2] & 0xF0) | (v & 15)) : ((line[x / 2] & 0x0F) | ((v & 15) << 4)));
       break;
