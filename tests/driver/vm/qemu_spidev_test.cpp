@@ -19,10 +19,14 @@
 //     panel showing its RAM, and the dirty rectangle shows the frame's pixels.
 // Exit 0 = as expected, 1 = not, 77 = not run (no qemu-system-aarch64, cross
 // compiler, dtc, arm64 package or kernel).
-//   usage: fixel-spidev-qemu-test <source-dir> <cache-dir> <work-dir>
+//   usage: fixel-spidev-qemu-test <source-dir> <cache-dir> <work-dir> <guest-sources>
+// <guest-sources>: what the build wrote (tests/driver/vm/CMakeLists.txt), one absolute path
+// a line: the guest's sources (its main, the clock, fixel_board_spidev's sources), then the
+// core's aarch64 archive (absent when the build found no aarch64-linux-gnu-g++).
 // (the cache holds the kernel and packages both arm64 tests share, kernel_modules())
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -85,10 +89,20 @@ std::string last_line(const std::string& log, const std::string& key) {
   return s;
 }
 
+// The guest's sources and the core archive, as the build listed them; empty when unreadable.
+std::vector<std::string> guest_sources(const fs::path& list) {
+  std::vector<std::string> v;
+  std::ifstream in(list);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) v.push_back(line);
+  return v;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) return fail("usage: fixel-spidev-qemu-test <source-dir> <cache-dir> <work-dir>");
+  if (argc != 5)
+    return fail("usage: fixel-spidev-qemu-test <source-dir> <cache-dir> <work-dir> <guest-sources>");
   const fs::path src = argv[1], cache = fs::absolute(argv[2]), work = fs::absolute(argv[3]);
   fs::create_directories(work);
   const Arch& arch = arm64();
@@ -100,12 +114,12 @@ int main(int argc, char** argv) {
   const fs::path dtb = work / "virt-spi.dtb";
   if (!arm64_guest::spi_gpio_dtb(work, sv::kSck, sv::kMosi, sv::kCs, dtb, &why)) return fail(why);
   const fs::path guest = work / "fixel-spidev-vm-guest";
-  const std::vector<std::string> sources = {
-      "boards/spidev-gpiod/vm/spidev_vm_guest.cpp", "boards/spidev-gpiod/linux_spidev.cpp",
-      "boards/spidev-gpiod/spidev_bus.cpp",         "boards/spidev-gpiod/gpiod_lines.cpp",
-      "boards/common/clock.cpp",                    "core/src/display/dcs_panel.cpp",
-      "core/src/display/dcs_panels.cpp",            "core/src/display/init_seq.cpp",
-      "core/src/display/panel.cpp",                 "core/src/pixel/pixel_format.cpp"};
+  const std::vector<std::string> sources = guest_sources(argv[4]);
+  if (sources.empty()) return fail(std::string(argv[4]) + ": no guest sources listed");
+  if (sources.back().size() < 2 || sources.back().compare(sources.back().size() - 2, 2, ".a") != 0)
+    return skip("no aarch64 core archive: the build found no aarch64-linux-gnu-g++ (configure again)");
+  for (const auto& s : sources)
+    if (!fs::exists(s)) return fail(s + " (listed in " + argv[4] + ") does not exist: build the test's target");
   if (!arm64_guest::build(src, sources, pk.gpiod_v1, 1, guest, &why)) return fail(why);
 
   std::vector<std::pair<fs::path, std::string>> files = {{guest, "/fixel-spidev-vm-guest"}};
