@@ -13,8 +13,12 @@
 #     include path.
 #   fixel_pico_add_bin(<target>): also writes <binary dir>/<target>.bin, the raw flash image
 #     (for loaders and the emulator; the SDK's .uf2 needs picotool).
+#   fixel_pico_cores(<target> [CORES 1|2] [CORE1 launch|inline]): how many cores render each
+#     frame of <target> (default: the cache options below); sets FIXEL_PICO_CORES for
+#     fixel::pico::CoresRenderer and, with 2, adds DualCore and pico_multicore.
 # Options (cache): FIXEL_PICO_OUTPUT dma|blocking, FIXEL_PICO_LINE_BUFFERS 2..8,
-# FIXEL_PICO_LINE_BYTES (each buffer; at least a panel line: 480 for 240 px RGB565).
+# FIXEL_PICO_LINE_BYTES (each buffer; at least a panel line: 480 for 240 px RGB565),
+# FIXEL_PICO_CORES 1|2 and FIXEL_PICO_CORE1 launch|inline (fixel_pico_cores' defaults).
 include_guard(GLOBAL)
 set(FIXEL_PICO_DIR ${CMAKE_CURRENT_LIST_DIR})
 get_filename_component(_fixel_pico_root ${CMAKE_CURRENT_LIST_DIR}/../.. ABSOLUTE)
@@ -46,6 +50,37 @@ target_compile_definitions(fixel_pico INTERFACE FIXEL_PICO_LINE_BUFFERS=${_fixel
                            FIXEL_PICO_LINE_BYTES=${FIXEL_PICO_LINE_BYTES})
 target_link_libraries(fixel_pico INTERFACE fixel::core pico_stdlib hardware_spi hardware_dma hardware_pll
                       hardware_clocks hardware_irq hardware_sync)
+
+# Cores: 2 (the default) renders the top half of each frame on core 0 and the bottom half on
+# core 1 (dual_core.hpp); 1 renders it on core 0 alone. CORE1 inline renders core 1's half
+# on core 0 first, without starting core 1: for an emulator with core 0 only.
+set(FIXEL_PICO_CORES 2 CACHE STRING "cores that render each frame: 1 or 2")
+set_property(CACHE FIXEL_PICO_CORES PROPERTY STRINGS 1 2)
+set(FIXEL_PICO_CORE1 launch CACHE STRING "with 2 cores: launch (multicore_launch_core1) or inline (core 0 renders both halves)")
+set_property(CACHE FIXEL_PICO_CORE1 PROPERTY STRINGS launch inline)
+function(fixel_pico_cores target)
+  cmake_parse_arguments(arg "" "CORES;CORE1" "" ${ARGN})
+  if(NOT arg_CORES)
+    set(arg_CORES ${FIXEL_PICO_CORES})
+  endif()
+  if(NOT arg_CORE1)
+    set(arg_CORE1 ${FIXEL_PICO_CORE1})
+  endif()
+  if(arg_CORES STREQUAL "1")
+    target_compile_definitions(${target} PRIVATE FIXEL_PICO_CORES=1)
+  elseif(arg_CORES STREQUAL "2" AND arg_CORE1 MATCHES "^(launch|inline)$")
+    target_sources(${target} PRIVATE ${FIXEL_PICO_DIR}/src/dual_core.cpp)
+    if(arg_CORE1 STREQUAL "inline")
+      target_compile_definitions(${target} PRIVATE FIXEL_PICO_CORES=2 FIXEL_PICO_CORE1_INLINE=1)
+    else()
+      target_compile_definitions(${target} PRIVATE FIXEL_PICO_CORES=2 FIXEL_PICO_CORE1_INLINE=0)
+      target_link_libraries(${target} pico_multicore)
+    endif()
+  else()
+    message(FATAL_ERROR "fixel_pico_cores(${target}): CORES='${arg_CORES}' CORE1='${arg_CORE1}': "
+            "expected CORES 1, or 2 with CORE1 launch or inline")
+  endif()
+endfunction()
 
 set(FIXEL_SCENEGEN "" CACHE FILEPATH "the fixel-scenegen host tool (from a host build of fixel)")
 function(fixel_pico_bake_scene target json namespace header)

@@ -49,6 +49,16 @@ add_test(NAME rp2040.pico_spin_st7789
 set_tests_properties(rp2040.pico_spin_st7789 PROPERTIES LABELS rp2040 TIMEOUT 600 SKIP_RETURN_CODE 77
                      RESOURCE_LOCK rp2040_work)
 
+# The two-core variants of the example, from the same build tree (two-cores-test.sh): the
+# image that starts core 1 compiled, linked and its symbols checked (rp2040js has no core 1);
+# the inline one (both halves through DualCore on core 0) run and compared with the host.
+add_test(NAME rp2040.pico_two_cores
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two-cores-test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
+                 "${PICO_SDK_PATH}" "${FIXEL_RP2040_BOOTROM}" $<TARGET_FILE:fixel-scenegen>
+                 $<TARGET_FILE:rp2040_check> ${FIXEL_RP2040_FRAMES} "${CMAKE_GENERATOR}")
+set_tests_properties(rp2040.pico_two_cores PROPERTIES LABELS rp2040 TIMEOUT 600 SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK rp2040_work)
+
 # fixel-sim estimate --cpu cortex-m0plus: S1's frame counted in RP2040 cycles on rp2040js by
 # the Pico scene runner (boards/pico/scene_runner, built here like the example), its hash
 # checked against the host's. The same work directory is fixel-sim's default --rp2040-dir.

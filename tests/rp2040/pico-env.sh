@@ -37,6 +37,14 @@ build_pico_project() {
     { tail -n 40 "$work/$name-build.log"; echo "rp2040: building $dir failed"; exit 1; }
 }
 
+# build_example SOURCE_DIR WORK SDK GENERATOR SCENEGEN: examples/pico in WORK/pico, with
+# fixel_pico_spin on one core (the figures of its README) and the two two-core variants in
+# the same tree (run-test.sh and two-cores-test.sh pass the same arguments: one build).
+build_example() {
+  build_pico_project pico "$1/examples/pico" "$2" "$3" "$4" -DFIXEL_SCENEGEN="$5" -DFIXEL_PICO_CORES=1 \
+    -DFIXEL_PICO_TWO_CORE_IMAGES=ON
+}
+
 # install_emulator SOURCE_DIR WORK BOOTROM
 install_emulator() {
   local src=$1 work=$2 bootrom=$3

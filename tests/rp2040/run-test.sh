@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The rp2040 CTest test (registered by CMakeLists.txt beside this file):
-#   1. builds examples/pico against the Pico SDK in WORK/pico (pico-env.sh);
+#   1. builds examples/pico against the Pico SDK in WORK/pico (pico-env.sh), the image
+#      fixel_pico_spin on one core (FIXEL_PICO_CORES=1; two-cores-test.sh checks the others);
 #   2. installs rp2040js into WORK/emu (pico-env.sh);
 #   3. runs the firmware under rp2040js (run.mjs): SPI0 bytes + D/C -> WORK/spi.log; the
 #      CPU may wait for the link or a line buffer at most 5 % of a frame (DMA overlap);
@@ -15,7 +16,7 @@ src=$1 work=$2 sdk=$3 bootrom=$4 scenegen=$5 check=$6 frames=$7 generator=$8
 . "$src/tests/rp2040/pico-env.sh"
 
 check_tools "$sdk" "$bootrom"
-build_pico_project pico "$src/examples/pico" "$work" "$sdk" "$generator" -DFIXEL_SCENEGEN="$scenegen"
+build_example "$src" "$work" "$sdk" "$generator" "$scenegen"
 install_emulator "$src" "$work" "$bootrom"
 
 # 3. The emulated run; 4. the comparison.

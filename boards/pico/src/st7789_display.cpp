@@ -30,15 +30,19 @@ void St7789Display::begin() {
 }
 
 bool St7789Display::render(Renderer& renderer, const Scene& scene, const RenderTarget& target) {
-  RenderStats stats;
-  gpio_put(pins_.frame, true);
-  const bool ok = renderer.render(scene, target, panel_, &stats);
-  gpio_put(pins_.frame, false);  // end_frame() has flushed: the last pixel has left
+  return timed_frame(renderer, scene, target);
+}
+
+void St7789Display::report(bool ok, const RenderStats& stats) {
   printf("FIXEL PICO frame=%lu ok=%d covered=%lu shaded=%lu drawn=%lu dropped=%lu active_peak=%lu\n",
          static_cast<unsigned long>(frame_++), ok ? 1 : 0, static_cast<unsigned long>(stats.pixels_covered),
          static_cast<unsigned long>(stats.pixels_shaded), static_cast<unsigned long>(stats.triangles_drawn),
          static_cast<unsigned long>(stats.capacity_dropped), static_cast<unsigned long>(stats.active_peak));
-  return ok;
+  if (!ok) {
+    char why[96];
+    describe_failure(stats, why, sizeof why);
+    printf("FIXEL PICO frame failed: %s\n", why);
+  }
 }
 
 void report_arena(const RendererLimits& limits, size_t have, bool ok) {

@@ -15,9 +15,12 @@
 
 #include "fixel/display/dcs_panel.hpp"
 #include "fixel/line_buffers.hpp"
+#include "fixel/pico/dual_core.hpp"
 #include "fixel/pico/pins.hpp"
 #include "fixel/pico/spi_bus.hpp"
 #include "fixel/renderer.hpp"
+
+#include <hardware/gpio.h>
 
 // Line buffers (2..8; 0 = blocking output: every line sent from the renderer's own buffer
 // and waited for) and the bytes of each (a panel line at its format). fixel_pico.cmake sets
@@ -27,6 +30,10 @@
 #endif
 #ifndef FIXEL_PICO_LINE_BYTES
 #define FIXEL_PICO_LINE_BYTES 480
+#endif
+// Cores that render each frame: 1, or 2 (DualCore). fixel_pico_cores() sets it.
+#ifndef FIXEL_PICO_CORES
+#define FIXEL_PICO_CORES 1
 #endif
 
 namespace fixel::pico {
@@ -44,6 +51,8 @@ class St7789Display {
   void begin();
   // Renders the frame into the panel; false if the renderer failed (the stats line says so).
   bool render(Renderer& renderer, const Scene& scene, const RenderTarget& target);
+  // The same on both cores (dual_core.hpp; built with FIXEL_PICO_CORES=2).
+  bool render(DualCore& renderer, const Scene& scene, const RenderTarget& target);
 
   display::DcsPanel& panel() { return panel_; }
   SpiBus& bus() { return bus_; }
@@ -61,6 +70,18 @@ class St7789Display {
     return LineBufferRing(p, static_cast<uint8_t>(kLineBuffers), kLineBytes);
   }
   uint32_t frame_ = 0;
+
+  // One frame with the frame pin high, then its report.
+  template <class R>
+  bool timed_frame(R& renderer, const Scene& scene, const RenderTarget& target) {
+    RenderStats stats;
+    gpio_put(pins_.frame, true);
+    const bool ok = renderer.render(scene, target, panel_, &stats);
+    gpio_put(pins_.frame, false);  // end_frame() has flushed: the last pixel has left
+    report(ok, stats);
+    return ok;
+  }
+  void report(bool ok, const RenderStats& stats);
 };
 
 // A renderer with its arena in the object (static storage: `static ArenaRenderer<N> r(l)`).
@@ -78,5 +99,15 @@ class ArenaRenderer : private ArenaStorage<kArenaBytes>, public Renderer {
     report_arena(limits, kArenaBytes, ok());
   }
 };
+
+// The renderer of FIXEL_PICO_CORES (fixel_pico.cmake): ArenaRenderer<N> on one core, or
+// DualCoreRenderer<N> (an arena of N bytes on each core).
+#if FIXEL_PICO_CORES == 2
+template <size_t kArenaBytes>
+using CoresRenderer = DualCoreRenderer<kArenaBytes>;
+#else
+template <size_t kArenaBytes>
+using CoresRenderer = ArenaRenderer<kArenaBytes>;
+#endif
 
 }  // namespace fixel::pico
