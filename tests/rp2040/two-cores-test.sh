@@ -54,4 +54,5 @@ node "$work/emu/run.mjs" --bootrom "$bootrom" --image "$work/pico/fixel_pico_spi
   --max-cycles $((frames * 50000000))
 grep -q "^FIXEL PICO cores=2 core1=inline shared_vertices=1" "$work/uart-2cores-inline.txt" ||
   { cat "$work/uart-2cores-inline.txt"; echo "rp2040: the inline image did not report two cores with a shared vertex pass"; exit 1; }
+grep "^FIXEL PICO inline " "$work/uart-2cores-inline.txt" || true  # each half's time (the README's estimate)
 "$check" --log "$work/spi-2cores-inline.log" --uart "$work/uart-2cores-inline.txt" --frames "$frames"

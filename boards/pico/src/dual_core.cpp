@@ -5,6 +5,7 @@
 #include "fixel/pico/st7789_display.hpp"
 
 #include <hardware/sync.h>
+#include <pico/time.h>
 #if !FIXEL_PICO_CORE1_INLINE
 #include <pico/multicore.h>
 #endif
@@ -96,7 +97,9 @@ bool DualCore::render(const Scene& scene, const RenderTarget& target, LineSink& 
   stats1_ = RenderStats{};
   queue_.start_frame();  // publishes scene1_ and target1_ to core 1
   if (kCore1Inline) {
+    const uint32_t t0_us = time_us_32();
     render_band_producer(r1_, scene, target1_, queue_, &stats1_);
+    core1_us_ = time_us_32() - t0_us;
   } else if (!launched_) {
     launched_ = true;
     g_core1_job = this;
@@ -105,7 +108,9 @@ bool DualCore::render(const Scene& scene, const RenderTarget& target, LineSink& 
 #endif
   }
   // Returns once core 1 has finished: stats1_ is readable, the scene free again.
+  const uint32_t merge_us = time_us_32();
   const bool ok = render_band_merged(r0_, scene, t0, queue_, sink, &st0);
+  core0_us_ = time_us_32() - merge_us;
   if (stats != nullptr) *stats = combine_band_stats(st0, stats1_);
   return ok;
 }
@@ -119,7 +124,11 @@ void DualCore::core1_loop() noexcept {
 }
 
 bool St7789Display::render(DualCore& renderer, const Scene& scene, const RenderTarget& target) {
-  return timed_frame(renderer, scene, target);
+  const bool ok = timed_frame(renderer, scene, target);
+  if (DualCore::kCore1Inline)  // after the frame: printing is not part of it
+    printf("FIXEL PICO inline core1_us=%lu core0_us=%lu\n", static_cast<unsigned long>(renderer.core1_us()),
+           static_cast<unsigned long>(renderer.core0_us()));
+  return ok;
 }
 
 }  // namespace fixel::pico

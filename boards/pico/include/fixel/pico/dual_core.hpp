@@ -45,6 +45,12 @@ class DualCore {
   // scene and target must stay unchanged until it returns, which is after core 1 finished.
   bool render(const Scene& scene, const RenderTarget& target, LineSink& sink, RenderStats* stats) noexcept;
 
+  // Inline only, the last frame's times on the SDK's microsecond timer: core 1's half
+  // (rendered into the queue), and core 0's half with the merge (its own rows, the copy of
+  // core 1's into the sink, the waits for the wire). Two cores would need about the larger.
+  uint32_t core1_us() const noexcept { return core1_us_; }
+  uint32_t core0_us() const noexcept { return core0_us_; }
+
   // Core 1's loop (entered through multicore_launch_core1).
   [[noreturn]] void core1_loop() noexcept;
 
@@ -57,6 +63,7 @@ class DualCore {
   VertexShare share0_, share1_, whole_;  // each core's part; whole_: inline core 1 projects all
   bool shared_ = false;                  // the vertex pass is shared (the cache fits arena 0)
   bool launched_ = false;
+  uint32_t core1_us_ = 0, core0_us_ = 0;
   // Core 1's frame: written by core 0 before BandQueue::start_frame publishes it.
   const Scene* scene1_ = nullptr;
   RenderTarget target1_;
