@@ -73,7 +73,11 @@ function(fixel_pico_cores target)
     if(arg_CORE1 STREQUAL "inline")
       target_compile_definitions(${target} PRIVATE FIXEL_PICO_CORES=2 FIXEL_PICO_CORE1_INLINE=1)
     else()
-      target_compile_definitions(${target} PRIVATE FIXEL_PICO_CORES=2 FIXEL_PICO_CORE1_INLINE=0)
+      # Core 1's stack: all of SCRATCH_X (4 KiB) instead of the SDK's 2 KiB. The renderer
+      # needs more than 2 KiB: core 0 reaches 2,656 B on one core and 2,912 B inline
+      # (rp2040js, lowest SP over 3 frames), and core 1 runs the same path.
+      target_compile_definitions(${target} PRIVATE FIXEL_PICO_CORES=2 FIXEL_PICO_CORE1_INLINE=0
+                                 PICO_CORE1_STACK_SIZE=0x1000)
       target_link_libraries(${target} pico_multicore)
     endif()
   else()

@@ -5,7 +5,7 @@
 #      fixel_pico_spin on one core, and fixel_pico_spin_2cores / _2cores_inline beside it);
 #   2. fixel_pico_spin_2cores (multicore_launch_core1): compiled and linked; its ELF must
 #      hold the SDK's multicore_launch_core1 and fixel_pico's core 1 loop and entry, and the
-#      one-core image neither;
+#      one-core image neither, and core 1's stack must be 4 KiB;
 #   3. fixel_pico_spin_2cores_inline (the same DualCore, core 1's half rendered on core 0
 #      before core 0's half, then merged into the panel): run under rp2040js, its frames
 #      compared with the host render by rp2040_check, bit for bit, with the combined stats.
@@ -44,6 +44,10 @@ expect no fixel_pico_spin_2cores_inline "multicore_launch_core1"
 expect yes fixel_pico_spin_2cores_inline "fixel::render_band_merged("
 expect no fixel_pico_spin "multicore_launch_core1"
 expect no fixel_pico_spin "fixel::pico::DualCore"
+# Core 1's stack: all of SCRATCH_X (fixel_pico.cmake; the renderer needs more than the SDK's 2 KiB).
+stack=$(arm-none-eabi-nm -S "$work/pico/fixel_pico_spin_2cores.elf" | awk '$4 == "core1_stack" { print $2 }')
+if [ -n "$stack" ] && [ $((16#$stack)) -ge 4096 ]; then echo "PASS fixel_pico_spin_2cores: core 1's stack $((16#$stack)) B"
+else echo "FAIL fixel_pico_spin_2cores: core 1's stack '${stack}' (hex), expected at least 4096 B"; bad=1; fi
 [ "$bad" = 0 ] || { echo "rp2040: the two-core images do not hold what they should"; exit 1; }
 
 # 3. The inline image under the emulator. No wait limit: core 1's half is queued before
