@@ -53,7 +53,10 @@
 // RISC-V, the compiler's fence elsewhere (the host); on older ARM cores (ARM926, single core)
 // only the compiler is stopped from reordering. A port with other needs defines it first.
 #ifndef FIXEL_MEMORY_BARRIER
-#if defined(__ARM_ARCH) && (__ARM_ARCH >= 7 || defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__))
+#if defined(__aarch64__)
+// AArch64 (64-bit Raspberry Pi Linux): DMB takes a domain; inner shareable covers every core.
+#define FIXEL_MEMORY_BARRIER() __asm__ volatile("dmb ish" ::: "memory")
+#elif defined(__ARM_ARCH) && (__ARM_ARCH >= 7 || defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__))
 #define FIXEL_MEMORY_BARRIER() __asm__ volatile("dmb" ::: "memory")
 #elif defined(__ARM_ARCH)
 #define FIXEL_MEMORY_BARRIER() __asm__ volatile("" ::: "memory")

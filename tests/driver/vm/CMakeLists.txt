@@ -9,8 +9,7 @@
 # source list is the core target's; incremental, at build time), and the sources of
 # fixel_board_spidev are the target's, written into spidev-guest-sources.txt with the guest's
 # own main and the clock it uses. The test compiles those against Debian's arm64 libgpiod
-# (fetched at test time) and links the core archive. aarch64_barrier.hpp gives the core
-# AArch64's memory barrier (target.hpp's is Cortex-M's).
+# (fetched at test time) and links the core archive.
 include(ExternalProject)
 find_program(FIXEL_AARCH64_CXX aarch64-linux-gnu-g++)
 set(_core_archive "")
@@ -25,7 +24,7 @@ if(FIXEL_AARCH64_CXX)
     CMAKE_ARGS
       -DCMAKE_CXX_COMPILER=${FIXEL_AARCH64_CXX}
       -DCMAKE_BUILD_TYPE=Release
-      "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG -include ${CMAKE_CURRENT_SOURCE_DIR}/aarch64_barrier.hpp"
+      "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG"
       -DFIXEL_WERROR=${FIXEL_WERROR}
       "-DFIXEL_CONFIG_DEFINES=${_config}"
     LIST_SEPARATOR "|"
