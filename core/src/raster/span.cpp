@@ -86,9 +86,14 @@ SpanContext make_span_context(PixelFormat format, bool dither, bool affine, cons
   return c;
 }
 
-uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
-                    int32_t x1, uint8_t* line) noexcept {
-  if (x1 <= x0) return 0;
+namespace {
+
+// Every span but the common one shade_span handles itself (below).
+#if !defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
+uint32_t shade_span_general(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
+                            int32_t x1, uint8_t* line) noexcept {
   const Lut565* lut = static_cast<const Lut565*>(c.lut);
   switch (static_cast<Shading>(a.shading)) {
     // A mode compiled out (fixel/config.hpp) never gets here (the renderer refuses its
@@ -122,6 +127,26 @@ uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, in
       break;
   }
   return static_cast<uint32_t>(x1 - x0);
+}
+
+}  // namespace
+
+// Where the build optimises for speed, the common span (Gouraud into a 16-bit line, the
+// entry's common shift, one segment) is tested first and shaded in a small frame; the rest
+// go through shade_span_general. At -Os (Cortex-M0) that would be a second copy of the
+// short loop, so there everything goes through shade_span_general.
+uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
+                    int32_t x1, uint8_t* line) noexcept {
+  if (x1 <= x0) return 0;
+#if !defined(__OPTIMIZE_SIZE__)
+  const int32_t n = x1 - x0;
+  if (config::kShadingGouraud && a.shading == static_cast<uint8_t>(Shading::gouraud) &&
+      c.writer == SpanWriter::rgb16 && a.d_shift != kNoDShift && n <= kGouraudSegment) {
+    shade_gouraud_short(a, y, x0, n, Writer565{line, static_cast<const Lut565*>(c.lut)});
+    return static_cast<uint32_t>(n);
+  }
+#endif
+  return shade_span_general(c, a, y, x0, x1, line);
 }
 
 }  // namespace fixel
