@@ -94,6 +94,24 @@ struct Writer565 {
     b += 512u << 16;
     uint8_t* p = line + 2 * x;
     uint8_t* const end = p + 2 * n;
+#if !defined(__OPTIMIZE_SIZE__)
+    // Two pixels a trip where the build optimises for speed (one pointer step and one test
+    // for two pixels); at -Os the plain loop.
+    if ((n & 1) != 0) {
+      store16(p, static_cast<uint16_t>(t[r >> 16] | t[g >> 16] | t[b >> 16]));
+      r += dr;
+      g += dg;
+      b += db;
+      p += 2;
+    }
+    for (; p != end; p += 4) {
+      store16(p, static_cast<uint16_t>(t[r >> 16] | t[g >> 16] | t[b >> 16]));
+      store16(p + 2, static_cast<uint16_t>(t[(r + dr) >> 16] | t[(g + dg) >> 16] | t[(b + db) >> 16]));
+      r += 2 * dr;
+      g += 2 * dg;
+      b += 2 * db;
+    }
+#else
     do {  // n >= 1 (every caller): the test at the bottom, one branch a pixel
       const uint16_t v = static_cast<uint16_t>(t[r >> 16] | t[g >> 16] | t[b >> 16]);
       store16(p, v);
@@ -102,6 +120,7 @@ struct Writer565 {
       b += db;
       p += 2;
     } while (p != end);
+#endif
   }
 };
 
