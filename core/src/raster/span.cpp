@@ -4,6 +4,8 @@
 // headers included here.
 #include "fixel/raster_span.hpp"
 
+#include <stddef.h>
+
 #include "fixel/recip.hpp"
 #include "fixel/rsqrt.hpp"
 
@@ -56,7 +58,13 @@ void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, in
       p += 2;
     }
     const uint32_t vv = uint32_t{v} | (uint32_t{v} << 16);  // two pixels, either byte order
-    for (; end - p >= 4; p += 4) store32(p, vv);
+#if defined(__OPTIMIZE_SIZE__)
+    for (; end - p >= 4; p += 4) store32(p, vv);  // the smaller loop (Cortex-M0 -Os: 4 bytes)
+#else
+    // The pairs end where a whole number of them does: one compare a pair, not a subtraction.
+    uint8_t* const pairs_end = p + ((end - p) & ~static_cast<ptrdiff_t>(3));
+    for (; p != pairs_end; p += 4) store32(p, vv);
+#endif
     if (p != end) store16(p, v);
     return;
   }
