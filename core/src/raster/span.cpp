@@ -96,12 +96,13 @@ SpanContext make_span_context(PixelFormat format, bool dither, bool affine, cons
 
 namespace {
 
-// Every span but the common one shade_span handles itself (below).
+// Every span but those of shade_span's own lanes (below).
 #if !defined(__OPTIMIZE_SIZE__)
 __attribute__((noinline))
 #endif
 uint32_t shade_span_general(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
                             int32_t x1, uint8_t* line) noexcept {
+  if (x1 <= x0) return 0;
   const Lut565* lut = static_cast<const Lut565*>(c.lut);
   switch (static_cast<Shading>(a.shading)) {
     // A mode compiled out (fixel/config.hpp) never gets here (the renderer refuses its
@@ -137,16 +138,30 @@ uint32_t shade_span_general(const SpanContext& c, const ActiveTriangle& a, int32
   return static_cast<uint32_t>(x1 - x0);
 }
 
+#if !defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline)) uint32_t phong16_fast(const SpanContext& c, const ActiveTriangle& a, int32_t y,
+                                                int32_t x0, int32_t x1, uint8_t* line) noexcept {
+  if (x1 <= x0) return 0;
+  shade_phong_fast(c, a, y, x0, x1, Writer565{line, static_cast<const Lut565*>(c.lut)});
+  return static_cast<uint32_t>(x1 - x0);
+}
+#endif
+
 }  // namespace
 
-// Where the build optimises for speed, the common span (Gouraud into a 16-bit line, the
-// entry's common shift, one segment) is tested first and shaded in a small frame; the rest
-// go through shade_span_general. At -Os (Cortex-M0) that would be a second copy of the
-// short loop, so there everything goes through shade_span_general.
+// Where the build optimises for speed, shade_span takes two lanes itself before the general
+// path: fast Phong into a 16-bit line by a tail call to phong16_fast (no frame set up on the
+// way; tested first, it cost S1 Gouraud least on Cortex-M3), and the common Gouraud span
+// (a 16-bit line, the entry's common shift, one segment) in shade_span's own small frame.
+// At -Os (Cortex-M0) the Gouraud lane would be a second copy of the short loop, so there
+// every span goes through shade_span_general.
 uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
                     int32_t x1, uint8_t* line) noexcept {
-  if (x1 <= x0) return 0;
 #if !defined(__OPTIMIZE_SIZE__)
+  if (config::kShadingPhong && a.shading == static_cast<uint8_t>(Shading::phong) && c.fast != nullptr &&
+      c.writer == SpanWriter::rgb16)
+    return phong16_fast(c, a, y, x0, x1, line);
+  if (x1 <= x0) return 0;
   const int32_t n = x1 - x0;
   if (config::kShadingGouraud && a.shading == static_cast<uint8_t>(Shading::gouraud) &&
       c.writer == SpanWriter::rgb16 && a.d_shift != kNoDShift && n <= kGouraudSegment) {
