@@ -4,6 +4,8 @@
 // headers included here.
 #include "fixel/raster_span.hpp"
 
+#include <stddef.h>
+
 #include "fixel/recip.hpp"
 #include "fixel/rsqrt.hpp"
 
@@ -56,7 +58,13 @@ void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, in
       p += 2;
     }
     const uint32_t vv = uint32_t{v} | (uint32_t{v} << 16);  // two pixels, either byte order
-    for (; end - p >= 4; p += 4) store32(p, vv);
+#if defined(__OPTIMIZE_SIZE__)
+    for (; end - p >= 4; p += 4) store32(p, vv);  // the smaller loop (Cortex-M0 -Os: 4 bytes)
+#else
+    // The pairs end where a whole number of them does: one compare a pair, not a subtraction.
+    uint8_t* const pairs_end = p + ((end - p) & ~static_cast<ptrdiff_t>(3));
+    for (; p != pairs_end; p += 4) store32(p, vv);
+#endif
     if (p != end) store16(p, v);
     return;
   }
@@ -86,8 +94,14 @@ SpanContext make_span_context(PixelFormat format, bool dither, bool affine, cons
   return c;
 }
 
-uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
-                    int32_t x1, uint8_t* line) noexcept {
+namespace {
+
+// Every span but those of shade_span's own lanes (below).
+#if !defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
+uint32_t shade_span_general(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
+                            int32_t x1, uint8_t* line) noexcept {
   if (x1 <= x0) return 0;
   const Lut565* lut = static_cast<const Lut565*>(c.lut);
   switch (static_cast<Shading>(a.shading)) {
@@ -122,6 +136,40 @@ uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, in
       break;
   }
   return static_cast<uint32_t>(x1 - x0);
+}
+
+#if !defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline)) uint32_t phong16_fast(const SpanContext& c, const ActiveTriangle& a, int32_t y,
+                                                int32_t x0, int32_t x1, uint8_t* line) noexcept {
+  if (x1 <= x0) return 0;
+  shade_phong_fast(c, a, y, x0, x1, Writer565{line, static_cast<const Lut565*>(c.lut)});
+  return static_cast<uint32_t>(x1 - x0);
+}
+#endif
+
+}  // namespace
+
+// Where the build optimises for speed, shade_span takes two lanes itself before the general
+// path: fast Phong into a 16-bit line by a tail call to phong16_fast (no frame set up on the
+// way; tested first, it cost S1 Gouraud least on Cortex-M3), and the common Gouraud span
+// (a 16-bit line, the entry's common shift, one segment) in shade_span's own small frame.
+// At -Os (Cortex-M0) the Gouraud lane would be a second copy of the short loop, so there
+// every span goes through shade_span_general.
+uint32_t shade_span(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
+                    int32_t x1, uint8_t* line) noexcept {
+#if !defined(__OPTIMIZE_SIZE__)
+  if (config::kShadingPhong && a.shading == static_cast<uint8_t>(Shading::phong) && c.fast != nullptr &&
+      c.writer == SpanWriter::rgb16)
+    return phong16_fast(c, a, y, x0, x1, line);
+  if (x1 <= x0) return 0;
+  const int32_t n = x1 - x0;
+  if (config::kShadingGouraud && a.shading == static_cast<uint8_t>(Shading::gouraud) &&
+      c.writer == SpanWriter::rgb16 && a.d_shift != kNoDShift && n <= kGouraudSegment) {
+    shade_gouraud_short(a, y, x0, n, Writer565{line, static_cast<const Lut565*>(c.lut)});
+    return static_cast<uint32_t>(n);
+  }
+#endif
+  return shade_span_general(c, a, y, x0, x1, line);
 }
 
 }  // namespace fixel
