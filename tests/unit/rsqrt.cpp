@@ -100,3 +100,32 @@ TEST_CASE("the one rsqrt table: every knot is the nearest integer to 2^15 sqrt(2
   CHECK(wrong == 0);
   CHECK(detail::kRsqrtKnots.v[0] == 65535);  // 2.0 does not fit: the largest Q1.15 value
 }
+
+TEST_CASE("umul_round_shr / smul_round_shr: the 16-bit-halves form equals the 64-bit expression") {
+  std::mt19937_64 rng(4242);
+  auto check = [](uint32_t a, uint32_t b) {
+    const uint64_t p = static_cast<uint64_t>(a) * b;
+    const int64_t ps = static_cast<int64_t>(static_cast<int32_t>(a)) * b;
+    REQUIRE(umul_round_shr_portable<29>(a, b) == static_cast<uint32_t>((p + (1ull << 28)) >> 29));
+    REQUIRE(umul_round_shr_portable<30>(a, b) == static_cast<uint32_t>((p + (1ull << 29)) >> 30));
+    REQUIRE(umul_round_shr_portable<32>(a, b) == static_cast<uint32_t>((p + (1ull << 31)) >> 32));
+    REQUIRE(umul_round_shr_portable<17>(a, b) == static_cast<uint32_t>((p + (1ull << 16)) >> 17));
+    REQUIRE(smul_round_shr<29>(static_cast<int32_t>(a), b) == static_cast<int32_t>((ps + (1ll << 28)) >> 29));
+    // The signed form's Cortex-M0 branch, on the host too.
+    const uint32_t r = umul_round_shr_portable<29>(a, b);
+    const uint32_t rs = static_cast<int32_t>(a) < 0 ? r - (b << 3) : r;
+    REQUIRE(static_cast<int32_t>(rs) == static_cast<int32_t>((ps + (1ll << 28)) >> 29));
+  };
+  const uint32_t edge[] = {0u, 1u, 0x7FFFu, 0x8000u, 0xFFFFu, 0x10000u, 0x1FFFFFFFu, 0x20000000u,
+                           0x3FFFFFFFu, 0x40000000u, 0x7FFFFFFFu, 0x80000000u, 0xC0000000u, 0xFFFFFFFFu};
+  for (uint32_t a : edge)
+    for (uint32_t b : edge) check(a, b);
+  for (int i = 0; i < 1000000; ++i) {
+    const uint32_t a = static_cast<uint32_t>(rng()), b = static_cast<uint32_t>(rng());
+    check(a, b);
+    check(a >> (i % 32), b >> ((i / 32) % 32));
+  }
+  // Products on the rounding boundary: a b = k 2^29 + 2^28 (+/- 1) for b = 2^k.
+  for (int k = 0; k < 32; ++k)
+    for (uint32_t a : {0x10000000u, 0x0FFFFFFFu, 0x10000001u, 0x30000000u}) check(a >> (k % 29), 1u << k);
+}

@@ -87,11 +87,41 @@ constexpr uint32_t rsqrt_mant(uint32_t u) noexcept {
   return y > (1u << 31) ? (1u << 31) : y;
 }
 
-// umul32_wide with Cortex-M0's body inlined also at -Os (a call per product otherwise), for
-// the per-pixel rsqrt only: making umul32_wide itself always_inline measured no faster on the
-// M0, 580 bytes larger there, and slower on the M3.
-__attribute__((always_inline)) inline uint64_t umul_wide_inl(uint32_t a, uint32_t b) noexcept {
-  return kNoLongMultiply ? umul32_wide_portable(a, b) : umul32_wide(a, b);
+// round(a b / 2^S) modulo 2^32 (S in [17, 32]) for unsigned 32-bit a, b: the Phong span's
+// products (rsqrt_mant_q29, its cosines). Where there is no long multiply (Cortex-M0) from
+// the four 16x16 products without a 64-bit carry chain: with M1 = ah bl, M2 = al bh,
+// L = al bl, a b = H 2^32 + S' 2^16 + (L mod 2^16) for H = ah bh + M1 / 2^16 + M2 / 2^16 and
+// S' = M1 mod 2^16 + M2 mod 2^16 + L / 2^16 < 3 2^16, and since the low 16 bits cannot carry
+// past 2^(S-1) + 2^16 k, round(a b / 2^S) = H 2^(32-S) + (S' + 2^(S-17)) / 2^(S-16). The same
+// integer as the 64-bit expression (tests/unit/rsqrt.cpp compares the two).
+template <int S>
+__attribute__((always_inline)) constexpr uint32_t umul_round_shr_portable(uint32_t a, uint32_t b) noexcept {
+  static_assert(S >= 17 && S <= 32, "S in [17, 32]");
+  const uint32_t ah = a >> 16, al = a & 0xFFFFu, bh = b >> 16, bl = b & 0xFFFFu;
+  const uint32_t m1 = ah * bl, m2 = al * bh, l = al * bl;
+  const uint32_t h = ah * bh + (m1 >> 16) + (m2 >> 16);
+  const uint32_t sl = (m1 & 0xFFFFu) + (m2 & 0xFFFFu) + (l >> 16);
+  const uint32_t lo = (sl + (1u << (S - 17))) >> (S - 16);
+  if constexpr (S == 32) {
+    return h + lo;
+  } else {
+    return (h << (32 - S)) + lo;
+  }
+}
+template <int S>
+__attribute__((always_inline)) constexpr uint32_t umul_round_shr(uint32_t a, uint32_t b) noexcept {
+  if (kNoLongMultiply) return umul_round_shr_portable<S>(a, b);
+  return static_cast<uint32_t>((static_cast<uint64_t>(a) * b + (uint64_t{1} << (S - 1))) >> S);
+}
+// The same for a signed a (the result is the signed product's, modulo 2^32): a < 0 is
+// a + 2^32 unsigned, which adds b 2^32 to the product, b 2^(32-S) to the result.
+template <int S>
+__attribute__((always_inline)) constexpr int32_t smul_round_shr(int32_t a, uint32_t b) noexcept {
+  if (kNoLongMultiply) {
+    const uint32_t r = umul_round_shr_portable<S>(static_cast<uint32_t>(a), b);
+    return static_cast<int32_t>(a < 0 ? r - (b << (32 - S)) : r);
+  }
+  return static_cast<int32_t>((static_cast<int64_t>(a) * b + (int64_t{1} << (S - 1))) >> S);
 }
 
 // 2^29 / sqrt(u / 2^32) for u in [2^30, 2^32): Q1.29 in [2^29, 2^30], so that it multiplies
@@ -100,7 +130,7 @@ __attribute__((always_inline)) inline uint64_t umul_wide_inl(uint32_t a, uint32_
 // u = 1/4, plus the knot rounding); then one Newton step y <- y (3 - u y^2) / 2 (error
 // -1.5 e^2 = 8e-10) with the products rounded. Measured over every u: relative error in
 // [-1.9e-9, 1.4e-9] (tests/unit/raster_span.cpp checks random inputs against 2.5e-9).
-// Four multiplies (one 32-bit, three 32x32->64).
+// Four multiplies (one 32-bit, three 32x32->64: umul_round_shr).
 // Forced inline only on 64-bit hosts: measured on S1 Phong, x86-64 -2.9 instructions a pixel,
 // but Cortex-M3 +0.6 and Cortex-M0 -Os +8.7 (its span loop then spills).
 #if FIXEL_64BIT
@@ -112,10 +142,10 @@ FIXEL_RSQRT_SPAN_INLINE inline uint32_t rsqrt_mant_q29(uint32_t u) noexcept {
   const uint32_t j = (u >> 24) - 64, f = (u >> 8) & 0xFFFFu;
   const uint32_t a = detail::kRsqrtKnots.v[j], b = detail::kRsqrtKnots.v[j + 1];
   const uint32_t y = (a << 15) - (((a - b) * f) >> 1);  // a - b <= 2^9: the product < 2^25
-  const uint32_t t = static_cast<uint32_t>((umul_wide_inl(u, y) + (uint64_t{1} << 31)) >> 32);
-  const uint32_t w = static_cast<uint32_t>((umul_wide_inl(t, y) + (uint64_t{1} << 29)) >> 30);
+  const uint32_t t = umul_round_shr<32>(u, y);
+  const uint32_t w = umul_round_shr<30>(t, y);
   const uint32_t z = (3u << 30) - w;  // 3 - u y^2, Q2.30
-  return static_cast<uint32_t>((umul_wide_inl(y, z) + (uint64_t{1} << 31)) >> 32);  // y z / 2
+  return umul_round_shr<32>(y, z);  // y z / 2
 }
 
 // 1/sqrt(x) for x = x_raw * 2^-frac (frac in [0, 62], x_raw < 2^63).

@@ -62,11 +62,37 @@ __attribute__((always_inline)) inline CosScale cos_scale(int64_t len2_q60) noexc
 #endif
   return {static_cast<int32_t>(rsqrt_mant_q29(top)), 32 - k / 2};
 }
+// cos_scale along a run: |u|^2 changes little from pixel to pixel, so on 32-bit targets the
+// last shift k is kept while the high word stays in the band [2^(30-k), 2^(32-k)) that k
+// normalises (one subtract and compare instead of the range checks and the leading-zero
+// search; inside that band 2^32 <= |u|^2 < 2^60, so the range checks hold). The same
+// CosScale as cos_scale for every input.
+struct CosScaler {
+#if FIXEL_64BIT
+  __attribute__((always_inline)) CosScale operator()(int64_t len2_q60) noexcept { return cos_scale(len2_q60); }
+#else
+  uint32_t band = 0;  // 2^(30 - k), the least high word that k normalises; 0: none yet
+  int k = 0;
+  int shift = 0;      // 32 - k / 2
+  __attribute__((always_inline)) CosScale operator()(int64_t len2_q60) noexcept {
+    const uint64_t x = static_cast<uint64_t>(len2_q60);
+    const uint32_t hi = static_cast<uint32_t>(x >> 32), lo = static_cast<uint32_t>(x);
+    if (hi - band >= 3 * band) {  // outside [band, 4 band): a new shift, or none
+      if (hi == 0 || hi >= (1u << 28)) return cos_scale(len2_q60);
+      k = even_clz32(hi);  // [4, 26]
+      band = 1u << (30 - k);
+      shift = 32 - k / 2;
+    }
+    return {static_cast<int32_t>(rsqrt_mant_q29((hi << k) | (lo >> (32 - k)))), shift};
+  }
+#endif
+};
+
 // dot / |u| in Q2.30 (rounded half up) for a dot (Q60) of u with a unit Q2.30 vector. A dot
 // outside |u| |l| (a degenerate entry) gives some value modulo 2^32, without UB.
 __attribute__((always_inline)) inline int32_t cos_at(int64_t dot_q60, CosScale s) noexcept {
   const int32_t d = static_cast<int32_t>(low32_shr(static_cast<uint64_t>(dot_q60), s.shift));
-  return static_cast<int32_t>((smul32_wide(d, s.mant) + (int64_t{1} << 28)) >> 29);
+  return smul_round_shr<29>(d, static_cast<uint32_t>(s.mant));
 }
 
 // Modular int64 arithmetic for the forward differences below. The normal's components are
@@ -112,11 +138,12 @@ void shade_phong_one_light(const FastShading& fs, const NormalRun& run, int32_t 
   }
   const uint32_t b0 = fs.base8[0], b1 = fs.base8[1], b2 = fs.base8[2];
   const int32_t cl_spec = kBlinn ? 0 : fs.cl_spec;  // Phong: no specular below (FastShading)
+  CosScaler scale;
   for (int32_t x = x0;;) {
     uint32_t c[3] = {b0, b1, b2};  // U8.16
     // N.L <= 0 gives cos <= 0: no rsqrt is needed for the base alone.
     if (dl > 0) {
-      const CosScale s = cos_scale(uu);
+      const CosScale s = scale(uu);
       const int32_t cl = cos_at(dl, s);
       if (cl > 0) {
         add_diffuse8(c, lt, cl);
@@ -174,6 +201,7 @@ __attribute__((noinline)) void shade_phong_fast(const SpanContext& c, const Acti
   const int64_t d2 = wrap_add(run.dudu, run.dudu);
   const SpecCursor spec = fs.spec->cursor();
   const uint32_t b0 = fs.base8[0], b1 = fs.base8[1], b2 = fs.base8[2];
+  CosScaler scale;
   for (int32_t x = x0; x < x1; ++x) {
     if (x != x0) {  // step to x (never past the run's last pixel: the bounds hold only inside)
       for (int i = 0; i < nl; ++i) {
@@ -184,7 +212,7 @@ __attribute__((noinline)) void shade_phong_fast(const SpanContext& c, const Acti
       uu = wrap_add(uu, d1);
       d1 = wrap_add(d1, d2);
     }
-    const CosScale s = cos_scale(uu);
+    const CosScale s = scale(uu);
     uint32_t acc[3] = {b0, b1, b2};  // U8.16
     const int32_t nv = blinn ? 0 : cos_at(dv, s);
     for (int i = 0; i < nl; ++i) {
