@@ -110,7 +110,9 @@ TEST_CASE("umul_round_shr / smul_round_shr: the 16-bit-halves form equals the 64
     REQUIRE(umul_round_shr_portable<30>(a, b) == static_cast<uint32_t>((p + (1ull << 29)) >> 30));
     REQUIRE(umul_round_shr_portable<32>(a, b) == static_cast<uint32_t>((p + (1ull << 31)) >> 32));
     REQUIRE(umul_round_shr_portable<17>(a, b) == static_cast<uint32_t>((p + (1ull << 16)) >> 17));
-    REQUIRE(smul_round_shr<29>(static_cast<int32_t>(a), b) == static_cast<int32_t>((ps + (1ll << 28)) >> 29));
+    if (b <= 0x7FFFFFFFu)
+      REQUIRE(smul_round_shr<29>(static_cast<int32_t>(a), static_cast<int32_t>(b)) ==
+              static_cast<int32_t>((ps + (1ll << 28)) >> 29));
     // The signed form's Cortex-M0 branch, on the host too.
     const uint32_t r = umul_round_shr_portable<29>(a, b);
     const uint32_t rs = static_cast<int32_t>(a) < 0 ? r - (b << 3) : r;

@@ -113,13 +113,15 @@ __attribute__((always_inline)) constexpr uint32_t umul_round_shr(uint32_t a, uin
   if (kNoLongMultiply) return umul_round_shr_portable<S>(a, b);
   return static_cast<uint32_t>((static_cast<uint64_t>(a) * b + (uint64_t{1} << (S - 1))) >> S);
 }
-// The same for a signed a (the result is the signed product's, modulo 2^32): a < 0 is
-// a + 2^32 unsigned, which adds b 2^32 to the product, b 2^(32-S) to the result.
+// The same for a signed a and b >= 0 (the result is the signed product's, modulo 2^32): a < 0
+// is a + 2^32 unsigned, which adds b 2^32 to the product, b 2^(32-S) to the result. (b as
+// int32, so that the native product is one 32x32->64 signed multiply.)
 template <int S>
-__attribute__((always_inline)) constexpr int32_t smul_round_shr(int32_t a, uint32_t b) noexcept {
+__attribute__((always_inline)) constexpr int32_t smul_round_shr(int32_t a, int32_t b) noexcept {
   if (kNoLongMultiply) {
-    const uint32_t r = umul_round_shr_portable<S>(static_cast<uint32_t>(a), b);
-    return static_cast<int32_t>(a < 0 ? r - (b << (32 - S)) : r);
+    const uint32_t ub = static_cast<uint32_t>(b);
+    const uint32_t r = umul_round_shr_portable<S>(static_cast<uint32_t>(a), ub);
+    return static_cast<int32_t>(a < 0 ? r - (ub << (32 - S)) : r);
   }
   return static_cast<int32_t>((static_cast<int64_t>(a) * b + (int64_t{1} << (S - 1))) >> S);
 }
@@ -131,9 +133,10 @@ __attribute__((always_inline)) constexpr int32_t smul_round_shr(int32_t a, uint3
 // -1.5 e^2 = 8e-10) with the products rounded. Measured over every u: relative error in
 // [-1.9e-9, 1.4e-9] (tests/unit/raster_span.cpp checks random inputs against 2.5e-9).
 // Four multiplies (one 32-bit, three 32x32->64: umul_round_shr).
-// Forced inline only on 64-bit hosts: measured on S1 Phong, x86-64 -2.9 instructions a pixel,
-// but Cortex-M3 +0.6 and Cortex-M0 -Os +8.7 (its span loop then spills).
-#if FIXEL_64BIT
+// Forced inline on 64-bit hosts and on Cortex-M0: measured on S1 Phong, x86-64 -2.9
+// instructions a pixel, Cortex-M0 -Os -9.5 (since its products are umul_round_shr's; +8.7
+// with the 64-bit products before), but Cortex-M3 +0.6.
+#if FIXEL_64BIT || FIXEL_ARM_BASELINE
 #define FIXEL_RSQRT_SPAN_INLINE __attribute__((always_inline))
 #else
 #define FIXEL_RSQRT_SPAN_INLINE

@@ -62,13 +62,15 @@ __attribute__((always_inline)) inline CosScale cos_scale(int64_t len2_q60) noexc
 #endif
   return {static_cast<int32_t>(rsqrt_mant_q29(top)), 32 - k / 2};
 }
-// cos_scale along a run: |u|^2 changes little from pixel to pixel, so on 32-bit targets the
-// last shift k is kept while the high word stays in the band [2^(30-k), 2^(32-k)) that k
+// cos_scale along a run: |u|^2 changes little from pixel to pixel, so on Cortex-M0 (no CLZ,
+// no long multiply) the last shift k is kept while the high word stays in the band [2^(30-k), 2^(32-k)) that k
 // normalises (one subtract and compare instead of the range checks and the leading-zero
 // search; inside that band 2^32 <= |u|^2 < 2^60, so the range checks hold). The same
-// CosScale as cos_scale for every input.
+// CosScale as cos_scale for every input. Elsewhere cos_scale itself: with a CLZ instruction
+// the band costs more than it saves (S1 Phong, Cortex-M3 +1.7 instructions a pixel with it,
+// x86-64 +9.3; Cortex-M0 -Os -15).
 struct CosScaler {
-#if FIXEL_64BIT
+#if FIXEL_64BIT || !FIXEL_ARM_BASELINE
   __attribute__((always_inline)) CosScale operator()(int64_t len2_q60) noexcept { return cos_scale(len2_q60); }
 #else
   uint32_t band = 0;  // 2^(30 - k), the least high word that k normalises; 0: none yet
@@ -92,7 +94,7 @@ struct CosScaler {
 // outside |u| |l| (a degenerate entry) gives some value modulo 2^32, without UB.
 __attribute__((always_inline)) inline int32_t cos_at(int64_t dot_q60, CosScale s) noexcept {
   const int32_t d = static_cast<int32_t>(low32_shr(static_cast<uint64_t>(dot_q60), s.shift));
-  return smul_round_shr<29>(d, static_cast<uint32_t>(s.mant));
+  return smul_round_shr<29>(d, s.mant);
 }
 
 // Modular int64 arithmetic for the forward differences below. The normal's components are
