@@ -5,6 +5,7 @@
 #pragma once
 
 #include "span_writers.hpp"
+#include "fixel/config.hpp"  // FIXEL_CONFIG_SHADING_PHONG
 #include "fixel/lighting.hpp"
 #include "fixel/rsqrt.hpp"
 
@@ -94,7 +95,13 @@ struct CosScaler {
 // outside |u| |l| (a degenerate entry) gives some value modulo 2^32, without UB.
 __attribute__((always_inline)) inline int32_t cos_at(int64_t dot_q60, CosScale s) noexcept {
   const int32_t d = static_cast<int32_t>(low32_shr(static_cast<uint64_t>(dot_q60), s.shift));
+#if FIXEL_CONFIG_SHADING_PHONG
   return smul_round_shr<29>(d, s.mant);
+#else  // the same value; without Phong spans only span_cos_q30 gets here, and its 64-bit
+       // product keeps smul32_wide_portable out of line for depth_step in this translation
+       // unit (inlined there, the minimal Cortex-M0 image's core text grows 124 bytes)
+  return static_cast<int32_t>((smul32_wide(d, s.mant) + (int64_t{1} << 28)) >> 29);
+#endif
 }
 
 // Modular int64 arithmetic for the forward differences below. The normal's components are
