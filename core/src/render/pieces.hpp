@@ -12,14 +12,6 @@
 namespace fixel {
 namespace {
 
-// The source vertex of vertex k of an unclipped piece (its weights are one 1.0, maybe
-// reordered: make_pieces swaps vertices 1 and 2 of a front face).
-inline int source_vertex(const TrianglePiece& p, int k) noexcept {
-  int j = 0;
-  while (j < 2 && p.bary[k][j].raw == 0) ++j;
-  return j;
-}
-
 bool indices_ok(const Mesh& m, const MeshTriangle& t) noexcept {
   return t.v[0] < m.vertex_count && t.v[1] < m.vertex_count && t.v[2] < m.vertex_count;
 }

@@ -64,9 +64,43 @@ struct SourceTriangle {
   const MeshTriangle* tri;
 };
 
+// What the shading cache holds for a source triangle's vertices, looked up once (by activate
+// for an unclipped triangle, which also takes its depths from it, else by activate_clipped):
+// per source vertex its slot (null: none) and whether the slot holds that vertex. Only
+// Gouraud and unclipped Phong read or store slots. Unclipped, `z` are the source vertices'
+// depths (UQ4.28 raw) and `swapped` says that piece vertices 1 and 2 are source vertices
+// 2 and 1 (a front face, make_pieces' orientation).
+struct SourceShade {
+  ShadeSlot* slot[3];
+  bool hit[3];
+  bool swapped;
+  uint32_t z[3];
+};
+
+// The source vertex of vertex k of the unclipped piece.
+inline int source_of(const SourceShade& ss, int k) noexcept { return ss.swapped && k != 0 ? 3 - k : k; }
+
+// Inlined: a call cost the flat sphere 45 instructions a triangle (callgrind).
+__attribute__((always_inline)) inline void find_shade(const Frame& f, const SceneObject& so, const ObjectFrame& of,
+                                                      const MeshTriangle& tri, bool clipped, SourceShade& ss) noexcept {
+  const bool use = so.mesh->normals != nullptr &&
+                   (so.shading == Shading::gouraud || (so.shading == Shading::phong && !clipped));
+  ss.swapped = false;
+  for (int k = 0; k < 3; ++k) {
+    ss.slot[k] = nullptr;
+    ss.hit[k] = false;
+  }
+  if (!use || f.shade == nullptr) return;
+  for (int k = 0; k < 3; ++k) {
+    const uint32_t gv = of.vbase + tri.v[k];
+    ss.slot[k] = shade_slot(f, gv);
+    ss.hit[k] = ss.slot[k] != nullptr && ss.slot[k]->tag == shade_tag(gv);
+  }
+}
+
 __attribute__((noinline)) void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y,
                                                const TrianglePiece* pieces, int n, bool clipped,
-                                               const Vec3<Q16_16>* clip_eye);
+                                               const Vec3<Q16_16>* clip_eye, SourceShade& ss);
 
 __attribute__((noinline)) void activate_clipped(Frame& f, const SourceTriangle& src, int32_t y) {
   const SceneObject& so = f.scene->objects[src.object];
@@ -84,7 +118,13 @@ __attribute__((noinline)) void activate_clipped(Frame& f, const SourceTriangle& 
     ++f.st->triangles_culled;
     return;
   }
-  activate_pieces(f, src, y, pieces, n, clipped, eye);
+  SourceShade ss;
+  find_shade(f, so, of, *src.tri, clipped, ss);
+  if (!clipped) {  // compact mode: the one piece is make_pieces' oriented source triangle
+    ss.swapped = !flipped;
+    for (int k = 0; k < 3; ++k) ss.z[k] = pieces[0].s.v[source_of(ss, k)].z.raw;
+  }
+  activate_pieces(f, src, y, pieces, n, clipped, eye, ss);
 }
 
 __attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
@@ -106,29 +146,30 @@ __attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
   // shading cache, which activate_pieces fills from unclipped triangles like this one).
   // Built whole, not assigned into default-constructed arrays: ScreenVertex zero-initialises,
   // which is a memset call per array on Cortex-M0 at -Os.
-  const bool cached = f.scene->objects[o].shading != Shading::flat;  // flat stores none
+  SourceShade ss;
+  find_shade(f, f.scene->objects[o], of, tri, false, ss);
   auto screen_vertex = [&](int k) -> ScreenVertex {
-    const uint32_t gv = of.vbase + tri.v[k];
-    const CachedVertex& c = f.cache[gv];
-    const ShadeSlot* s = cached ? shade_slot(f, gv) : nullptr;
-    if (s != nullptr && s->tag == shade_tag(gv)) return {c.x_q4, c.y_q4, {s->z.raw}};
+    const CachedVertex& c = f.cache[of.vbase + tri.v[k]];
+    if (ss.hit[k]) return {c.x_q4, c.y_q4, {ss.slot[k]->z.raw}};
     const Q16_16 w = Q16_16::from_raw(-eye_depth(of.xf, mesh.positions[tri.v[k]]).raw);
     return {c.x_q4, c.y_q4, {depth_q28(f.vp, w).raw}};
   };
   const ScreenVertex sv[3] = {screen_vertex(0), screen_vertex(1), screen_vertex(2)};
+  for (int k = 0; k < 3; ++k) ss.z[k] = sv[k].z.raw;
   // Oriented (area2 > 0): a front face has vertices 1 and 2 swapped. The weights say which
   // source vertex each piece vertex is; w_q16 is not used by the renderer.
   const bool front = signed_area2(sv[0], sv[1], sv[2]) < 0;
+  ss.swapped = front;
   const int32_t one = 1 << 30;
   const int32_t b1 = front ? 0 : one, b2 = front ? one : 0;
   const TrianglePiece p{{{sv[0], front ? sv[2] : sv[1], front ? sv[1] : sv[2]}},
                         {0, 0, 0},
                         {{{one}, {0}, {0}}, {{0}, {b1}, {b2}}, {{0}, {b2}, {b1}}}};  // Q2.30 raw
-  activate_pieces(f, src, y, &p, 1, false, nullptr);
+  activate_pieces(f, src, y, &p, 1, false, nullptr, ss);
 }
 
 void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const TrianglePiece* pieces,
-                     int n, bool clipped, const Vec3<Q16_16>* clip_eye) {
+                     int n, bool clipped, const Vec3<Q16_16>* clip_eye, SourceShade& ss) {
   const uint16_t o = src.object;
   const uint32_t g = src.index;
   const SceneObject& so = f.scene->objects[o];
@@ -180,25 +221,16 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   // vertices are not the source vertices). A vertex whose normal came from the face is
   // never stored. Hits are copied out before anything is stored: two vertices of a
   // triangle may share a slot.
-  ShadeSlot* slot[3] = {nullptr, nullptr, nullptr};
-  bool hit[3] = {false, false, false};
-  uint16_t cached[3][3];
   // Not zero-initialised (a memset call each on M0 -Os): every element is written before it
   // is read, on the paths that read it.
-  uint32_t src_z[3];  // unclipped: source vertex k's depth (UQ4.28 raw), from the piece
-  if (!clipped)
-    for (int k = 0; k < 3; ++k) src_z[source_vertex(pieces[0], k)] = pieces[0].s.v[k].z.raw;
-  if (mesh.normals != nullptr &&
-      (so.shading == Shading::gouraud || (so.shading == Shading::phong && !clipped))) {
-    for (int k = 0; k < 3; ++k) {
-      slot[k] = shade_slot(f, of.vbase + tri.v[k]);
-      hit[k] = slot[k] != nullptr && slot[k]->tag == shade_tag(of.vbase + tri.v[k]);
-      if (hit[k])
-        for (int c = 0; c < 3; ++c) cached[k][c] = slot[k]->v[c];
-    }
-  }
+  ShadeSlot** slot = ss.slot;
+  const bool* hit = ss.hit;
+  uint16_t cached[3][3];
+  for (int k = 0; k < 3; ++k)
+    if (hit[k])
+      for (int c = 0; c < 3; ++c) cached[k][c] = slot[k]->v[c];
   auto store = [&](int k, uint16_t a, uint16_t b, uint16_t c) {
-    if (slot[k] != nullptr && !clipped) *slot[k] = {shade_tag(of.vbase + tri.v[k]), {a, b, c}, UQ4_28::from_raw(src_z[k])};
+    if (slot[k] != nullptr && !clipped) *slot[k] = {shade_tag(of.vbase + tri.v[k]), {a, b, c}, UQ4_28::from_raw(ss.z[k])};
   };
   Vec3<Q2_30> vn[3];
   if (so.shading != Shading::flat) {
@@ -267,7 +299,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
       // Source weights of piece vertex k (identity unless clipped; a flipped unclipped
       // triangle has rows 1 and 2 swapped).
       const Q2_30* b = p.bary[k];
-      const int j = source_vertex(p, k);  // the source vertex, when identity
+      const int j = source_of(ss, k);  // the source vertex, when identity
       if (so.shading == Shading::gouraud) {
         if (identity) {  // the source colour (UQ1.15, non-negative): only the upper clamp
           for (int c = 0; c < 3; ++c) attr[k][c] = src_color[j][c] > 32768 ? 32768 : src_color[j][c];
