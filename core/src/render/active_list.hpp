@@ -49,12 +49,39 @@ void sort_row(Frame& f) noexcept {
     }
   } else {
     uint8_t* t = reinterpret_cast<uint8_t*>(f.depth);
-    for (int i = 0; i < k; ++i) {  // stable insertion sort of the new entries by start
-      const uint8_t s = f.xorder[m + i];
-      const uint16_t lo = f.bounds[s].lo;
-      int j = i;
-      for (; j > 0 && f.bounds[t[j - 1]].lo > lo; --j) t[j] = t[j - 1];
-      t[j] = s;
+    int32_t mn = f.vp.width, mx = 0;  // the new entries' starts
+    for (int i = 0; i < k; ++i) {
+      const int32_t lo = f.bounds[f.xorder[m + i]].lo;
+      mn = lo < mn ? lo : mn;
+      mx = lo > mx ? lo : mx;
+    }
+    const int32_t range = mx - mn + 1;
+    if (k <= f.vp.width && range <= f.vp.width && k * k > 4 * range) {
+      // Many entries over few columns: a counting sort by start (stable: the same order as
+      // the insertion sort below), counts in the depth line, the result in the winner line.
+      // On the 36,480-triangle sphere the insertion sort was 1.4 M instructions a frame.
+      t = f.winner;
+      int32_t* at = f.depth;
+      for (int32_t x = 0; x < range; ++x) at[x] = 0;
+      for (int i = 0; i < k; ++i) ++at[f.bounds[f.xorder[m + i]].lo - mn];
+      int32_t sum = 0;
+      for (int32_t x = 0; x < range; ++x) {
+        const int32_t c = at[x];
+        at[x] = sum;
+        sum += c;
+      }
+      for (int i = 0; i < k; ++i) {
+        const uint8_t s = f.xorder[m + i];
+        t[at[f.bounds[s].lo - mn]++] = s;
+      }
+    } else {
+      for (int i = 0; i < k; ++i) {  // stable insertion sort of the new entries by start
+        const uint8_t s = f.xorder[m + i];
+        const uint16_t lo = f.bounds[s].lo;
+        int j = i;
+        for (; j > 0 && f.bounds[t[j - 1]].lo > lo; --j) t[j] = t[j - 1];
+        t[j] = s;
+      }
     }
     int a = m - 1, b = k - 1, out = n - 1;
     while (b >= 0) {
