@@ -101,8 +101,11 @@ void setup_active(ActiveTriangle& a, const ScreenTriangle& s, const TriangleEdge
   }
   // Weight i belongs to walk i, i.e. to vertex order[i] (edge k is opposite vertex k).
   for (int i = 0; i < 3; ++i) a.z[i] = s.v[order[i]].z;
+  // row_range's end, from the lowest vertex alone (the call was 22 instructions a triangle).
+  int32_t ymax = s.v[0].y_q4;
+  for (int k = 1; k < 3; ++k) ymax = s.v[k].y_q4 > ymax ? s.v[k].y_q4 : ymax;
   int32_t y0 = 0, y1 = 0;
-  row_range(s, &y0, &y1);
+  centres_in(ymax, ymax, &y0, &y1);
   a.y_end = static_cast<int16_t>(y1 > 32767 ? 32767 : y1);
 }
 

@@ -173,6 +173,8 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   const uint16_t o = src.object;
   const uint32_t g = src.index;
   const SceneObject& so = f.scene->objects[o];
+  // A local: the entry's stores below could alias the scene's, which the compiler would reload.
+  const Shading shading = so.shading;
   const Mesh& mesh = *so.mesh;
   const ObjectFrame& of = f.obj[o];
   const MeshTriangle& tri = *src.tri;
@@ -233,7 +235,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     if (slot[k] != nullptr && !clipped) *slot[k] = {shade_tag(of.vbase + tri.v[k]), {a, b, c}, UQ4_28::from_raw(ss.z[k])};
   };
   Vec3<Q2_30> vn[3];
-  if (so.shading != Shading::flat) {
+  if (shading != Shading::flat) {
     for (int k = 0; k < 3; ++k) {
       if (hit[k]) continue;
       if (mesh.normals != nullptr) {
@@ -250,14 +252,14 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   }
   uint16_t src_color[3][3];  // Gouraud: the source vertices' colours
   int16_t src_q15[3][3];     // Phong, unclipped: the source normals for set_planes
-  if (so.shading == Shading::flat) {
+  if (shading == Shading::flat) {
     eyes();
     const Vec3<Q16_16> c{Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].x.raw} + eye[1].x.raw + eye[2].x.raw) / 3)),
                          Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].y.raw} + eye[1].y.raw + eye[2].y.raw) / 3)),
                          Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].z.raw} + eye[1].z.raw + eye[2].z.raw) / 3))};
     const Rgb15 s = shade(mat, env, face(), c);
     flat_colour = {to_8bit(s.r), to_8bit(s.g), to_8bit(s.b)};
-  } else if (so.shading == Shading::gouraud) {
+  } else if (shading == Shading::gouraud) {
     for (int k = 0; k < 3; ++k) {
       if (hit[k]) {
         for (int c = 0; c < 3; ++c) src_color[k][c] = cached[k][c];
@@ -269,7 +271,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
       src_color[k][2] = s.b;
       store(k, s.r, s.g, s.b);
     }
-  } else if (so.shading == Shading::phong && !clipped) {
+  } else if (shading == Shading::phong && !clipped) {
     for (int k = 0; k < 3; ++k) {
       if (hit[k]) {
         for (int c = 0; c < 3; ++c) src_q15[k][c] = static_cast<int16_t>(cached[k][c]);
@@ -288,7 +290,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
     if (f.rescan && !piece_on_row(p, y)) continue;
     ActiveTriangle& a = take_slot(f);  // built in place: every field is set below
     a.object = static_cast<uint8_t>(o);
-    a.shading = static_cast<uint8_t>(so.shading);
+    a.shading = static_cast<uint8_t>(shading);
     const TriangleEdges edges = make_edges(p.s);  // for the walks and the planes
     setup_active(a, p.s, edges, y);
     set_bounds(f, f.xorder[f.n_act - 1]);  // take_slot appended it
@@ -300,7 +302,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
       // triangle has rows 1 and 2 swapped).
       const Q2_30* b = p.bary[k];
       const int j = source_of(ss, k);  // the source vertex, when identity
-      if (so.shading == Shading::gouraud) {
+      if (shading == Shading::gouraud) {
         if (identity) {  // the source colour (UQ1.15, non-negative): only the upper clamp
           for (int c = 0; c < 3; ++c) attr[k][c] = src_color[j][c] > 32768 ? 32768 : src_color[j][c];
         } else {
@@ -312,7 +314,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
           }
         }
         attr[k][3] = 32768;  // the denominator's 1.0
-      } else if (so.shading == Shading::phong) {
+      } else if (shading == Shading::phong) {
         if (identity) {
           for (int c = 0; c < 3; ++c) attr[k][c] = src_q15[j][c];
         } else {
@@ -326,9 +328,9 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
         }
       }
     }
-    if (so.shading == Shading::gouraud) {
+    if (shading == Shading::gouraud) {
       set_planes(a, p.s, edges, attr, 4, f.tgt.affine, a.v.gouraud);
-    } else if (so.shading == Shading::phong) {
+    } else if (shading == Shading::phong) {
       set_planes(a, p.s, edges, attr, 3, f.tgt.affine, a.v.phong.normal);
     } else {
       a.v.flat = flat_colour;
