@@ -126,23 +126,19 @@ ObjectXform make_object_xform(const Mat4<Q16_16>& view, const Mat4<Q16_16>& mode
   return x;
 }
 
-Vec3<Q16_16> eye_position(const ObjectXform& x, MeshPosition p) noexcept {
-  const int16_t c[3] = {p.x.raw, p.y.raw, p.z.raw};
-  Q16_16 r[3];
-  for (int i = 0; i < 3; ++i) {
-    const auto& m = x.modelview.m[i];
-    const int64_t s = int64_t{m[3].raw} * 4096 +  // translation, Q16 -> Q28
-                      dot3_32x16_wide(m[0].raw, m[1].raw, m[2].raw, c[0], c[1], c[2]);
-    r[i] = Q16_16::from_raw(round_shift_sat32<12>(s));
-  }
-  return {r[0], r[1], r[2]};
-}
-
-Q16_16 eye_depth(const ObjectXform& x, MeshPosition p) noexcept {
-  const auto& m = x.modelview.m[2];
-  const int64_t s = int64_t{m[3].raw} * 4096 + dot3_32x16_wide(m[0].raw, m[1].raw, m[2].raw, p.x.raw, p.y.raw, p.z.raw);
+// Eye coordinate i of p (Q16.16).
+static Q16_16 eye_coordinate(const ObjectXform& x, int i, MeshPosition p) noexcept {
+  const auto& m = x.modelview.m[i];
+  const int64_t s = int64_t{m[3].raw} * 4096 +  // translation, Q16 -> Q28
+                    dot3_32x16_wide(m[0].raw, m[1].raw, m[2].raw, p.x.raw, p.y.raw, p.z.raw);
   return Q16_16::from_raw(round_shift_sat32<12>(s));
 }
+
+Vec3<Q16_16> eye_position(const ObjectXform& x, MeshPosition p) noexcept {
+  return {eye_coordinate(x, 0, p), eye_coordinate(x, 1, p), eye_coordinate(x, 2, p)};
+}
+
+Q16_16 eye_depth(const ObjectXform& x, MeshPosition p) noexcept { return eye_coordinate(x, 2, p); }
 
 Vec3<Q2_30> eye_normal(const ObjectXform& x, MeshNormal n) noexcept {
   const int16_t c[3] = {n.x.raw, n.y.raw, n.z.raw};

@@ -39,6 +39,14 @@ __attribute__((always_inline)) inline void insert_by_start(Frame& f, int m, uint
 // clusters), then merged into the sorted part from the back, old entries first on equal starts:
 // the same order as inserting them one by one, without moving the list once per entry (on the
 // 36,480-triangle sphere those moves were 2.7 M instructions a frame).
+// The counting sort below only where the build optimises for speed: at -Os (Cortex-M0, whose
+// minimal build has little code to spare) the insertion sort alone (same order).
+#if defined(__OPTIMIZE_SIZE__)
+constexpr bool kCountingSort = false;
+#else
+constexpr bool kCountingSort = true;
+#endif
+
 void sort_row(Frame& f) noexcept {
   const int m = f.n_sorted, n = f.n_act, k = n - m;
   constexpr int kFewNew = 4;
@@ -50,13 +58,13 @@ void sort_row(Frame& f) noexcept {
   } else {
     uint8_t* t = reinterpret_cast<uint8_t*>(f.depth);
     int32_t mn = f.vp.width, mx = 0;  // the new entries' starts
-    for (int i = 0; i < k; ++i) {
+    for (int i = 0; kCountingSort && i < k; ++i) {
       const int32_t lo = f.bounds[f.xorder[m + i]].lo;
       mn = lo < mn ? lo : mn;
       mx = lo > mx ? lo : mx;
     }
     const int32_t range = mx - mn + 1;
-    if (k <= f.vp.width && range <= f.vp.width && k * k > 4 * range) {
+    if (kCountingSort && k <= f.vp.width && range <= f.vp.width && k * k > 4 * range) {
       // Many entries over few columns: a counting sort by start (stable: the same order as
       // the insertion sort below), counts in the depth line, the result in the winner line.
       // On the 36,480-triangle sphere the insertion sort was 1.4 M instructions a frame.

@@ -80,21 +80,22 @@ struct SourceShade {
 // The source vertex of vertex k of the unclipped piece.
 inline int source_of(const SourceShade& ss, int k) noexcept { return ss.swapped && k != 0 ? 3 - k : k; }
 
-// Inlined: a call cost the flat sphere 45 instructions a triangle (callgrind).
-__attribute__((always_inline)) inline void find_shade(const Frame& f, const SceneObject& so, const ObjectFrame& of,
-                                                      const MeshTriangle& tri, bool clipped, SourceShade& ss) noexcept {
+// Inlined where the build optimises for speed (a call cost the flat sphere 45 instructions a
+// triangle, callgrind); at -Os (Cortex-M0) its two callers share one copy.
+#if defined(__OPTIMIZE_SIZE__)
+#define FIXEL_FIND_SHADE_INLINE __attribute__((noinline))
+#else
+#define FIXEL_FIND_SHADE_INLINE __attribute__((always_inline))
+#endif
+FIXEL_FIND_SHADE_INLINE inline void find_shade(const Frame& f, const SceneObject& so, const ObjectFrame& of,
+                                               const MeshTriangle& tri, bool clipped, SourceShade& ss) noexcept {
   const bool use = so.mesh->normals != nullptr &&
                    (so.shading == Shading::gouraud || (so.shading == Shading::phong && !clipped));
-  ss.swapped = false;
-  for (int k = 0; k < 3; ++k) {
-    ss.slot[k] = nullptr;
-    ss.hit[k] = false;
-  }
-  if (!use || f.shade == nullptr) return;
   for (int k = 0; k < 3; ++k) {
     const uint32_t gv = of.vbase + tri.v[k];
-    ss.slot[k] = shade_slot(f, gv);
-    ss.hit[k] = ss.slot[k] != nullptr && ss.slot[k]->tag == shade_tag(gv);
+    ShadeSlot* const s = use ? shade_slot(f, gv) : nullptr;
+    ss.slot[k] = s;
+    ss.hit[k] = s != nullptr && s->tag == shade_tag(gv);
   }
 }
 
@@ -120,10 +121,10 @@ __attribute__((noinline)) void activate_clipped(Frame& f, const SourceTriangle& 
   }
   SourceShade ss;
   find_shade(f, so, of, *src.tri, clipped, ss);
-  if (!clipped) {  // compact mode: the one piece is make_pieces' oriented source triangle
-    ss.swapped = !flipped;
-    for (int k = 0; k < 3; ++k) ss.z[k] = pieces[0].s.v[source_of(ss, k)].z.raw;
-  }
+  // Read when not clipped (compact mode): the one piece is make_pieces' oriented source
+  // triangle, with a front face's vertices 1 and 2 swapped.
+  ss.swapped = !flipped;
+  for (int k = 0; k < 3; ++k) ss.z[k] = pieces[0].s.v[source_of(ss, k)].z.raw;
   activate_pieces(f, src, y, pieces, n, clipped, eye, ss);
 }
 
