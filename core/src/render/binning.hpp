@@ -63,11 +63,11 @@ __attribute__((noinline)) bool first_row_slow(Frame& f, const ObjectScan& os, co
 }
 
 // First row of triangle t, or false when it is culled (or has a bad index). Every scan of
-// the triangle list gives the same answer; only the first counts into the real stats.
+// the triangle list gives the same answer; only the first counts into the real stats (the
+// caller counts triangles_in).
 __attribute__((always_inline)) inline bool first_row_of(Frame& f, const ObjectScan& os, uint32_t t, RenderStats& st, int32_t* first_row) {
   const Mesh& mesh = *os.so->mesh;
   const MeshTriangle& tri = mesh.triangles[t];
-  ++st.triangles_in;
   if (!indices_ok(mesh, tri)) {
     ++st.bad_index;
     return false;
@@ -111,6 +111,7 @@ void scan_triangles(Frame& f, bool count, Fn fn) {
     const ObjectScan os{&f.scene->objects[o], &of, f.cache != nullptr ? f.cache + of.vbase : nullptr,
                         f.cache_y != nullptr ? f.cache_y + of.vbase : nullptr};
     const uint32_t n = os.so->mesh->triangle_count;
+    st.triangles_in += n;  // every one, culled or not (first_row_of no longer counts them)
     for (uint32_t t = 0; t < n; ++t) {
       int32_t fr = 0;
       if (first_row_of(f, os, t, st, &fr)) fn(of.tbase + t, fr);
