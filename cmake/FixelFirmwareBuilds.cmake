@@ -11,8 +11,8 @@ include(ExternalProject)
 # cortex-m4f is the core alone, hard float (what a Cortex-M4F firmware project
 # installs and links; examples/m4f-baremetal and tests/packaging use it); every
 # other sub-build is soft float.
-# cortex-m0-min is the minimal configuration of fixel/config.hpp (Gouraud, RGB565, one light)
-# at -Os, only the micro:bit line app: its size and its S1 frame are tested (tests/qemu).
+# cortex-m0-min is the minimal configuration of fixel/config.hpp (Gouraud, RGB565, one
+# directional light on the fast lighting path, no clipping, no band sets) at -Os, only the micro:bit line app: its size and its S1 frame are tested (tests/qemu).
 set(FIXEL_ARM_TARGETS cortex-m0 cortex-m3 cortex-m4 arm926ej-s cortex-m0-o2 cortex-m4f cortex-m0-min cortex-m33)
 set(_bt_cortex-m0 MinSizeRel)
 set(_bt_cortex-m3 Release)
@@ -38,7 +38,9 @@ set(_apps_cortex-m0-min lines_scene)
 # "|" separates the list (ExternalProject LIST_SEPARATOR).
 set(FIXEL_CONFIG_MINIMAL FIXEL_CONFIG_SHADING_FLAT=0 FIXEL_CONFIG_SHADING_PHONG=0 FIXEL_CONFIG_FORMAT_BGR565=0
     FIXEL_CONFIG_FORMAT_RGB666=0 FIXEL_CONFIG_FORMAT_RGB888=0 FIXEL_CONFIG_FORMAT_XRGB8888=0
-    FIXEL_CONFIG_FORMAT_GREY4=0 FIXEL_CONFIG_FORMAT_MONO1=0 FIXEL_CONFIG_MAX_LIGHTS=1)
+    FIXEL_CONFIG_FORMAT_GREY4=0 FIXEL_CONFIG_FORMAT_MONO1=0 FIXEL_CONFIG_MAX_LIGHTS=1
+    FIXEL_CONFIG_GENERAL_LIGHTING=0 FIXEL_CONFIG_WORLD_LIGHTS=0 FIXEL_CONFIG_CLIPPING=0
+    FIXEL_CONFIG_BAND_SPLIT=0)
 string(JOIN "|" _config_cortex-m0-min ${FIXEL_CONFIG_MINIMAL})
 
 # fixel_cross_build(<target> <binary dir> <build type> <apps> <cmake args...>): one cross

@@ -7,7 +7,10 @@
 // branches around the dispatch), so --gc-sections removes its functions from the link; a
 // scene or target that asks for it is refused by Renderer::render (RenderStats::failed_limit
 // = FrameLimit::shading_compiled_out, format_compiled_out or max_lights; describe_failure
-// names what), never rendered wrong.
+// names what), never rendered wrong. The options below the lights (general lighting, world
+// lights, clipping, band sets) are refused the same way, before any output, with
+// FrameLimit::lighting_compiled_out, world_lights_compiled_out, clipping_compiled_out or
+// band_split_compiled_out.
 #pragma once
 
 // ---- shading modes (Shading in scene.hpp) ----------------------------------------------------
@@ -65,6 +68,49 @@
 #error "FIXEL_CONFIG_MAX_LIGHTS must be 1..8"
 #endif
 
+// ---- the general lighting model --------------------------------------------------------------
+// 0 drops shade() / shade_q24 from the renderer: point and spot lights, the local viewer
+// (Viewer::local), materials without a SpecTable and lights whose Ip * Kd or Ip * Ks reach 8,
+// i.e. everything make_fast_shading (lighting_fast.hpp) does not take. Every object is then
+// lit by the fast path alone, which is what the full build uses for it anyway (same frame);
+// a scene with an object the fast path does not take is refused (FrameLimit::
+// lighting_compiled_out, `needed` = the object's index). Flat faces are lit by the general
+// model only, so 0 needs FIXEL_CONFIG_SHADING_FLAT=0.
+#ifndef FIXEL_CONFIG_GENERAL_LIGHTING
+#define FIXEL_CONFIG_GENERAL_LIGHTING 1
+#endif
+#if FIXEL_CONFIG_GENERAL_LIGHTING == 0 && FIXEL_CONFIG_SHADING_FLAT != 0
+#error "FIXEL_CONFIG_GENERAL_LIGHTING=0 needs FIXEL_CONFIG_SHADING_FLAT=0 (flat faces use the general model)"
+#endif
+
+// ---- world-space lights ---------------------------------------------------------------------
+// 0 drops the move of LightSpace::world lights into eye space (light_space.hpp) from
+// Renderer::render; a scene with a world-space light is refused (FrameLimit::
+// world_lights_compiled_out, `needed` = the light's index). Eye-space lights (the default)
+// render as before; an application can call lights_to_eye() itself.
+#ifndef FIXEL_CONFIG_WORLD_LIGHTS
+#define FIXEL_CONFIG_WORLD_LIGHTS 1
+#endif
+
+// ---- clipping -------------------------------------------------------------------------------
+// 0 drops the clipper (clip_triangle, project_clipped and the renderer's clipped-triangle
+// paths): triangles that cross the near or far plane or leave the guard band. A scene with a
+// vertex outside near/far or the guard band (the projection pass finds it, before any output)
+// is refused (FrameLimit::clipping_compiled_out, `needed` = the scene's vertex index), even
+// when that vertex's triangles would all have been culled.
+#ifndef FIXEL_CONFIG_CLIPPING
+#define FIXEL_CONFIG_CLIPPING 1
+#endif
+
+// ---- band sets (band_split.hpp, two renderers on one frame) ---------------------------------
+// 0 drops a renderer's part of a frame: RenderTarget::bands (render only some bands, resume
+// after the others' rows) and RenderTarget::vertices (a shared screen cache). A target that
+// sets either is refused (FrameLimit::band_split_compiled_out); band_merge.hpp's helpers are
+// not part of the renderer and are linked only when called.
+#ifndef FIXEL_CONFIG_BAND_SPLIT
+#define FIXEL_CONFIG_BAND_SPLIT 1
+#endif
+
 namespace fixel {
 namespace config {
 constexpr bool kShadingFlat = FIXEL_CONFIG_SHADING_FLAT != 0;
@@ -78,5 +124,9 @@ constexpr bool kFormatXrgb8888 = FIXEL_CONFIG_FORMAT_XRGB8888 != 0;
 constexpr bool kFormatGrey4 = FIXEL_CONFIG_FORMAT_GREY4 != 0;
 constexpr bool kFormatMono1 = FIXEL_CONFIG_FORMAT_MONO1 != 0;
 constexpr int kMaxLights = FIXEL_CONFIG_MAX_LIGHTS;
+constexpr bool kGeneralLighting = FIXEL_CONFIG_GENERAL_LIGHTING != 0;
+constexpr bool kWorldLights = FIXEL_CONFIG_WORLD_LIGHTS != 0;
+constexpr bool kClipping = FIXEL_CONFIG_CLIPPING != 0;
+constexpr bool kBandSplit = FIXEL_CONFIG_BAND_SPLIT != 0;
 }  // namespace config
 }  // namespace fixel

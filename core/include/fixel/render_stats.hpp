@@ -30,6 +30,10 @@ enum class FrameLimit : uint8_t {
   shading_compiled_out,  // an object's shading mode; `needed` is its Shading value
   format_compiled_out,   // the target's format; `needed` is its PixelFormat value
   max_lights,            // light_count over FIXEL_CONFIG_MAX_LIGHTS (limit_value) when below 8
+  lighting_compiled_out,      // an object needs the general lighting model; `needed`: its index
+  world_lights_compiled_out,  // a LightSpace::world light; `needed`: its index
+  clipping_compiled_out,      // a vertex needs the clipper; `needed`: its scene vertex index
+  band_split_compiled_out,    // the target sets RenderTarget::bands or ::vertices
 };
 
 // The name of a FrameLimit ("max_vertices", ...).

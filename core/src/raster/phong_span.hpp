@@ -220,6 +220,7 @@ Vec3<Q16_16> eye_at_pixel(const Viewport& vp, int32_t x, int32_t y, int32_t z) n
 
 void shade_phong_general(const SpanContext& c, const ActiveTriangle& a, int32_t y, int32_t x0,
                          int32_t x1, uint8_t* line) noexcept {
+  if constexpr (!config::kGeneralLighting) return;  // every object is fast: render refuses the rest
   const NormalRun run = normal_run(a, y, x0, x1 - x0);
   using Raw = Fixed<int32_t, 30>;
   int64_t u[3] = {run.u0[0], run.u0[1], run.u0[2]};  // |u| < 2^31 per component

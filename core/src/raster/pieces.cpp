@@ -1,6 +1,8 @@
 // make_pieces: cull, clip and orient one source triangle (see raster_active.hpp).
 #include "fixel/raster_active.hpp"
 
+#include "fixel/config.hpp"
+
 namespace fixel {
 namespace {
 
@@ -149,6 +151,8 @@ PieceResult make_pieces(const Viewport& vp, const Vec3<Q16_16> eye[3], const Scr
     return PieceResult::ok;
   }
   *clipped = true;
+  // Without FIXEL_CONFIG_CLIPPING render refuses a scene with a vertex to clip.
+  if constexpr (!config::kClipping) return PieceResult::outside;
   ClipVertex poly[kMaxClipVertices];
   const int n = clip_triangle(vp, eye, poly);
   if (n < 3) return PieceResult::outside;

@@ -44,7 +44,10 @@ struct Frame {
   bool no_room;          // set by an activation that did not fit (nothing was taken)
   bool rescan;           // activating for render_crowded_row: pieces off the row take no slot
   uint32_t count_from;   // crowded: triangles of this row from this index on are counted
+  uint32_t clip_vertex;  // the first vertex (scene index) the projection found to need clipping
 };
+
+constexpr uint32_t kNoClipVertex = 0xFFFFFFFFu;
 
 constexpr uint8_t kFreeSlot = 0xFF;
 

@@ -77,14 +77,22 @@ Renderer::Renderer(const RendererLimits& limits, void* arena, size_t arena_size)
 bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& sink,
                       RenderStats* stats) noexcept {
   // World-space lights: moved into eye space once per frame (light_space.hpp).
-  if (has_world_lights(scene.lighting)) return render_with_eye_lights(*this, scene, target, sink, stats);
+  if constexpr (config::kWorldLights) {
+    if (has_world_lights(scene.lighting)) return render_with_eye_lights(*this, scene, target, sink, stats);
+  }
   RenderStats local;
   RenderStats& st = stats != nullptr ? *stats : local;
   st = RenderStats{};
+  if constexpr (!config::kWorldLights) {
+    for (int i = 0; i < scene.lighting.light_count && i < kMaxLights; ++i)
+      if (scene.lighting.lights[i].space == LightSpace::world)
+        return refuse(st, FrameLimit::world_lights_compiled_out, 0, static_cast<uint32_t>(i));
+  }
   Frame f{};
   f.scene = &scene;
   f.tgt = target;
   f.st = &st;
+  f.clip_vertex = kNoClipVertex;
   const Layout lay = layout_for(limits_);
   st.ram_bytes = static_cast<uint32_t>(sizeof(Renderer) + lay.total);
   if (!ok_) {
@@ -105,7 +113,8 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   uint8_t* base = arena_;
   while ((reinterpret_cast<uintptr_t>(base) & 7u) != 0) ++base;
   f.obj = reinterpret_cast<ObjectFrame*>(base + lay.objects);
-  const VertexShare* share = target.vertices;  // band_split.hpp: a screen cache shared by renderers
+  // band_split.hpp: a screen cache shared by renderers (null without FIXEL_CONFIG_BAND_SPLIT)
+  const VertexShare* share = config::kBandSplit ? target.vertices : nullptr;
   uint8_t* cache = share != nullptr ? static_cast<uint8_t*>(share->cache) : base + lay.cache;
   f.cache = limits_.compact_cache ? nullptr : reinterpret_cast<CachedVertex*>(cache);
   f.cache_y = limits_.compact_cache ? reinterpret_cast<int16_t*>(cache) : nullptr;
@@ -136,6 +145,8 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
     of.vbase = vbase;
     of.tbase = tbase;
     of.fast_ok = make_fast_shading(*so.material, scene.lighting, of.fast);
+    if (!config::kGeneralLighting && !of.fast_ok)
+      return refuse(st, FrameLimit::lighting_compiled_out, 0, o);
     vbase += so.mesh->vertex_count;
     tbase += so.mesh->triangle_count;
   }
@@ -145,6 +156,8 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
     vertex_share_part(*share, vbase, &lo, &hi);
   }
   for (uint16_t o = 0; o < scene.object_count; ++o) project_object(f, o, lo, hi);
+  if (!config::kClipping && f.clip_vertex != kNoClipVertex)
+    return refuse(st, FrameLimit::clipping_compiled_out, 0, f.clip_vertex);
   if (share != nullptr && share->sync != nullptr && !share->sync(share->ctx, share->index))
     return refuse(st, FrameLimit::sink);
   collect_band(f, 0, 0);
@@ -153,7 +166,8 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   const int32_t band = target.band_lines;
   int32_t band_start = 0;
   uint8_t* out = f.band;  // the band being rendered (band_buffer)
-  BandCursor bands(target.bands, target.band_lines);  // band_split.hpp: rows not in the set
+  // band_split.hpp: rows not in the set (every row without FIXEL_CONFIG_BAND_SPLIT)
+  BandCursor bands(config::kBandSplit ? target.bands : BandSet{}, target.band_lines);
   bool jumped = false;
   for (int32_t y = 0; y < f.vp.height; ++y) {
     if (y == f.band_end) collect_band(f, y, 0);

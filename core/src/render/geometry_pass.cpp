@@ -18,6 +18,7 @@ bool geometry_pass(const Scene& scene, const RenderTarget& target, GeometryCallb
   Viewport vp;
   if (!scene_valid(scene, target, nullptr, st)) return false;
   if (!make_viewport(scene.camera, target.width, target.height, &vp)) return refuse(st, FrameLimit::camera);
+  uint32_t vbase = 0;  // the object's first vertex in the scene
   for (uint16_t o = 0; o < scene.object_count; ++o) {
     const SceneObject& so = scene.objects[o];
     const Mesh& mesh = *so.mesh;
@@ -35,6 +36,10 @@ bool geometry_pass(const Scene& scene, const RenderTarget& target, GeometryCallb
       bool flipped = false, clipped = false;
       const PieceResult r =
           source_pieces(vp, xf, mesh, tri, so.cull_backfaces, eye, pieces, &n, &flipped, &clipped);
+      // Without FIXEL_CONFIG_CLIPPING (make_pieces clips nothing) the pass stops at the first
+      // triangle to clip, after the callbacks of those before it.
+      if (!config::kClipping && clipped)
+        return refuse(st, FrameLimit::clipping_compiled_out, 0, vbase + tri.v[0]);
       int32_t first_row = 0;
       if (r == PieceResult::degenerate) ++st.degenerate;
       if (r != PieceResult::ok || !pieces_on_screen(vp, pieces, n, &first_row)) {
@@ -58,6 +63,7 @@ bool geometry_pass(const Scene& scene, const RenderTarget& target, GeometryCallb
         cb(ctx, gt);
       }
     }
+    vbase += mesh.vertex_count;
   }
   return true;
 }

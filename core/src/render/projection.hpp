@@ -26,6 +26,7 @@ void project_object(Frame& f, uint16_t o, uint32_t lo, uint32_t hi) {
     const Vec3<Q16_16> e = eye_position(of.xf, mesh.positions[v]);
     // A saturated eye coordinate sends the triangle to source_pieces, which refuses it.
     const bool ok = !saturated(e) && project(f.vp, e, &sv, false);  // the cache keeps x, y
+    if (!config::kClipping && !ok && f.clip_vertex == kNoClipVertex) f.clip_vertex = of.vbase + v;  // FIXEL_CONFIG_CLIPPING
     if (compact) {
       cache_y[v] = ok ? static_cast<int16_t>(sv.y_q4) : kNeedsClip;
     } else {

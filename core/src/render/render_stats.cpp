@@ -48,6 +48,10 @@ const char* frame_limit_name(FrameLimit l) noexcept {
     case FrameLimit::shading_compiled_out: return "shading_compiled_out";
     case FrameLimit::format_compiled_out: return "format_compiled_out";
     case FrameLimit::max_lights: return "max_lights";
+    case FrameLimit::lighting_compiled_out: return "lighting_compiled_out";
+    case FrameLimit::world_lights_compiled_out: return "world_lights_compiled_out";
+    case FrameLimit::clipping_compiled_out: return "clipping_compiled_out";
+    case FrameLimit::band_split_compiled_out: return "band_split_compiled_out";
   }
   return "unknown";
 }
@@ -78,6 +82,24 @@ size_t describe_failure(const RenderStats& s, char* buf, size_t n) noexcept {
       t.put("pixel format ");
       t.put(pixel_format_name(static_cast<PixelFormat>(s.needed)));
       t.put(" is compiled out (fixel/config.hpp)");
+      break;
+    case FrameLimit::lighting_compiled_out:
+      t.put("object ");
+      t.put(s.needed);
+      t.put(" needs the general lighting model, compiled out (fixel/config.hpp)");
+      break;
+    case FrameLimit::world_lights_compiled_out:
+      t.put("light ");
+      t.put(s.needed);
+      t.put(" is in world space, compiled out (fixel/config.hpp)");
+      break;
+    case FrameLimit::clipping_compiled_out:
+      t.put("vertex ");
+      t.put(s.needed);
+      t.put(" needs clipping (near/far or guard band), compiled out (fixel/config.hpp)");
+      break;
+    case FrameLimit::band_split_compiled_out:
+      t.put("band sets and shared vertex passes are compiled out (fixel/config.hpp)");
       break;
     default:
       t.put(frame_limit_name(s.failed_limit));

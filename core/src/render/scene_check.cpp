@@ -14,6 +14,8 @@ bool scene_valid(const Scene& s, const RenderTarget& t, const RendererLimits* l,
   if (kMaxLights < 8 && s.lighting.light_count > kMaxLights)  // the full build clamps
     return refuse(st, FrameLimit::max_lights, kMaxLights, s.lighting.light_count);
   if (s.object_count > 0 && s.objects == nullptr) return refuse(st, FrameLimit::scene);
+  if (!config::kBandSplit && (!band_sets_equal(t.bands, BandSet{}) || t.vertices != nullptr))
+    return refuse(st, FrameLimit::band_split_compiled_out);
   if (l != nullptr) {
     if (t.width > l->max_width) return refuse(st, FrameLimit::max_width, l->max_width, t.width);
     if (t.height > l->max_height) return refuse(st, FrameLimit::max_height, l->max_height, t.height);

@@ -218,7 +218,7 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
   }
   uint16_t src_color[3][3];  // Gouraud: the source vertices' colours
   int16_t src_q15[3][3];     // Phong, unclipped: the source normals for set_planes
-  if (so.shading == Shading::flat) {
+  if (config::kShadingFlat && so.shading == Shading::flat) {
     eyes();
     const Vec3<Q16_16> c{Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].x.raw} + eye[1].x.raw + eye[2].x.raw) / 3)),
                          Q16_16::from_raw(saturate<int32_t>((int64_t{eye[0].y.raw} + eye[1].y.raw + eye[2].y.raw) / 3)),
@@ -231,7 +231,9 @@ void activate_pieces(Frame& f, const SourceTriangle& src, int32_t y, const Trian
         for (int c = 0; c < 3; ++c) src_color[k][c] = cached[k][c];
         continue;
       }
-      const Rgb15 s = of.fast_ok ? shade_fast(of.fast, vn[k]) : shade(mat, env, vn[k], eyes()[k]);
+      // Without FIXEL_CONFIG_GENERAL_LIGHTING every object is fast (render refuses the rest).
+      const Rgb15 s = of.fast_ok || !config::kGeneralLighting ? shade_fast(of.fast, vn[k])
+                                                               : shade(mat, env, vn[k], eyes()[k]);
       src_color[k][0] = s.r;
       src_color[k][1] = s.g;
       src_color[k][2] = s.b;
