@@ -10,7 +10,8 @@
 // names what), never rendered wrong. The options below the lights (general lighting, world
 // lights, clipping, band sets) are refused the same way, before any output, with
 // FrameLimit::lighting_compiled_out, world_lights_compiled_out, clipping_compiled_out or
-// band_split_compiled_out.
+// band_split_compiled_out; without the crowded-row path a row over max_active ends the frame
+// (FrameLimit::max_active).
 #pragma once
 
 // ---- shading modes (Shading in scene.hpp) ----------------------------------------------------
@@ -111,6 +112,17 @@
 #define FIXEL_CONFIG_BAND_SPLIT 1
 #endif
 
+// ---- crowded rows ----------------------------------------------------------------------------
+// A row crossed by more triangles and clip pieces than RendererLimits::max_active is rebuilt
+// from scans of the triangle list, in groups that fit the list (render_crowded_row, the same
+// frame, slower). 0 drops that path: such a row ends the frame where it is met (render returns
+// false, RenderStats::failed_limit = FrameLimit::max_active, the sink gets end_frame(false)
+// after the bands above it). Size max_active from the scene's active_peak (fixel-scenegen's
+// limits_for does) and no frame of that scene meets it.
+#ifndef FIXEL_CONFIG_CROWDED_ROWS
+#define FIXEL_CONFIG_CROWDED_ROWS 1
+#endif
+
 namespace fixel {
 namespace config {
 constexpr bool kShadingFlat = FIXEL_CONFIG_SHADING_FLAT != 0;
@@ -128,5 +140,6 @@ constexpr bool kGeneralLighting = FIXEL_CONFIG_GENERAL_LIGHTING != 0;
 constexpr bool kWorldLights = FIXEL_CONFIG_WORLD_LIGHTS != 0;
 constexpr bool kClipping = FIXEL_CONFIG_CLIPPING != 0;
 constexpr bool kBandSplit = FIXEL_CONFIG_BAND_SPLIT != 0;
+constexpr bool kCrowdedRows = FIXEL_CONFIG_CROWDED_ROWS != 0;
 }  // namespace config
 }  // namespace fixel

@@ -34,6 +34,9 @@ enum class FrameLimit : uint8_t {
   world_lights_compiled_out,  // a LightSpace::world light; `needed`: its index
   clipping_compiled_out,      // a vertex needs the clipper; `needed`: its scene vertex index
   band_split_compiled_out,    // the target sets RenderTarget::bands or ::vertices
+  // Without FIXEL_CONFIG_CROWDED_ROWS: a row crossed by more entries than max_active
+  // (limit_value; `needed` is at least one more). The frame ends early, end_frame(false).
+  max_active,
 };
 
 // The name of a FrameLimit ("max_vertices", ...).

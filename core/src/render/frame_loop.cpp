@@ -185,9 +185,15 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
       f.st = &st;
       collect_band(f, y, f.row_more);  // the next part of this row's triangles
     }
+    // Without FIXEL_CONFIG_CROWDED_ROWS a row the active list cannot hold ends the frame.
+    if (!config::kCrowdedRows && f.crowded) {
+      refuse(st, FrameLimit::max_active, static_cast<uint32_t>(f.max_act), static_cast<uint32_t>(f.max_act) + 1u);
+      sink.end_frame(false);
+      return false;
+    }
     if (bands.mine() && y == band_start && !band_buffer(sink, f, band_start, band, &out)) return false;
     uint8_t* line = (bands.mine() ? out : f.band) + static_cast<size_t>(y - band_start) * f.stride;
-    if (!bands.skip() && (!f.crowded || !render_crowded_row(f, y, line))) {
+    if (!bands.skip() && (!f.crowded || !(config::kCrowdedRows && render_crowded_row(f, y, line)))) {
       if (static_cast<uint32_t>(f.n_act) > f.st->active_peak) f.st->active_peak = static_cast<uint32_t>(f.n_act);
       if (bands.mine()) render_row(f, y, line);
       advance_row(f, y + 1);

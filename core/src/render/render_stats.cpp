@@ -52,6 +52,7 @@ const char* frame_limit_name(FrameLimit l) noexcept {
     case FrameLimit::world_lights_compiled_out: return "world_lights_compiled_out";
     case FrameLimit::clipping_compiled_out: return "clipping_compiled_out";
     case FrameLimit::band_split_compiled_out: return "band_split_compiled_out";
+    case FrameLimit::max_active: return "max_active";
   }
   return "unknown";
 }
