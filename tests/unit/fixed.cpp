@@ -1,5 +1,6 @@
 // Unit tests for fixel/fixed.hpp: conversions, rounding, saturation, exact wide products.
 #include "fixel/fixed.hpp"
+#include "fixel/raster_triangle.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -230,6 +231,32 @@ TEST_CASE("udiv64_32 (portable and native) and div_round64_den32 equal the 64-bi
   }
   CHECK(fixel::div64_den32(INT64_MIN, 0xFFFFFFFF, true) == INT64_MIN / 0xFFFFFFFF);
   CHECK(fixel::div64_den32(-7, 2, true) == -3);  // truncation toward zero, as C++'s /
+}
+
+TEST_CASE("the portable 64-bit divisions (any quotient, any divisor) equal the native ones") {
+  std::mt19937_64 rng(6464);
+  for (int i = 0; i < 300000; ++i) {
+    // |num| < 2^62, div_round64's range.
+    const int64_t num = static_cast<int64_t>(rng() >> (2 + rng() % 61)) * (i % 2 == 0 ? 1 : -1);
+    // Divisors below and above 2^32, both signs: the restoring path as well as the 64/32 one.
+    int64_t den = static_cast<int64_t>(rng() >> (1 + rng() % 63)) * (i % 3 == 0 ? -1 : 1);
+    if (den == 0) den = 1;
+    REQUIRE(fixel::div_round64_portable(num, den) == fixel::div_round64(num, den));
+    REQUIRE(fixel::div64_den32(num, den, true) == num / den);
+    const uint64_t n = rng();
+    const uint32_t d = static_cast<uint32_t>(rng() >> (32 + rng() % 32)) | 1u;
+    uint32_t r = 0;
+    REQUIRE(fixel::udiv64_by32_portable(n, d, &r) == n / d);
+    REQUIRE(r == n % d);
+    REQUIRE(fixel::udiv64_portable(n, static_cast<uint64_t>(den < 0 ? -den : den)) ==
+            n / static_cast<uint64_t>(den < 0 ? -den : den));
+    REQUIRE(fixel::floor_div_by32(num, d) == fixel::floor_div(num, d));
+    const int32_t sd = static_cast<int32_t>(d) == 0 ? 1 : static_cast<int32_t>(d);
+    REQUIRE(fixel::sdiv64_by32(num, sd) == num / sd);
+  }
+  CHECK(fixel::div_round64_portable(5, 0) == INT64_MAX);
+  CHECK(fixel::div_round64_portable(-7, 2) == -4);  // ties away from zero, as div_round64
+  CHECK(fixel::div_round64_portable(7, -2) == -4);
 }
 
 TEST_CASE("the portable 64x32 product equals the native one wherever that fits int64") {

@@ -274,25 +274,88 @@ constexpr uint32_t udiv64_32(uint64_t n, uint32_t d, uint32_t* rem = nullptr) no
 #endif
 }
 
-// div_round64 for 0 < den < 2^32, through udiv64_32_portable when the quotient fits 32 bits
-// (by default on 32-bit targets): the same result, without the 64-bit library division.
-constexpr int64_t div_round64_den32(int64_t num, int64_t den, bool portable = !FIXEL_NATIVE_DIV64) noexcept {
-  if (!portable || den <= 0 || den > 0xFFFFFFFF) return div_round64(num, den);
-  const uint64_t mag = (num < 0 ? 0u - static_cast<uint64_t>(num) : static_cast<uint64_t>(num)) +
-                       static_cast<uint64_t>(den / 2);
-  if (num == INT64_MIN || (mag >> 32) >= static_cast<uint64_t>(den)) return div_round64(num, den);
-  const int64_t q = udiv64_32_portable(mag, static_cast<uint32_t>(den));
-  return num < 0 ? -q : q;
+// n / d for any 64-bit n and 0 < d < 2^32 (the remainder too, if asked): a 32-bit division of
+// the high word, then udiv64_32_portable for the rest, whose quotient fits 32 bits. No 64-bit
+// library division (__aeabi_uldivmod / __divdi3, ~500 bytes on Cortex-M0); exact.
+constexpr uint64_t udiv64_by32_portable(uint64_t n, uint32_t d, uint32_t* rem = nullptr) noexcept {
+  const uint32_t hi = static_cast<uint32_t>(n >> 32);
+  if (hi < d) return udiv64_32_portable(n, d, rem);
+  const uint32_t qh = hi / d;
+  const uint64_t rest = (uint64_t{hi - qh * d} << 32) | static_cast<uint32_t>(n);
+  return (uint64_t{qh} << 32) | udiv64_32_portable(rest, d, rem);
 }
 
-// num / den truncated toward zero (C++'s /) for 0 < den < 2^32, likewise through
-// udiv64_32_portable when the quotient fits 32 bits: the same result as num / den.
+// The signed quotient of a magnitude q: -q when negative (modulo 2^64, so 2^63 is INT64_MIN).
+constexpr int64_t signed_quotient(uint64_t q, bool negative) noexcept {
+  return static_cast<int64_t>(negative ? 0u - q : q);
+}
+
+// n / d truncated toward zero (C++'s /) for a 32-bit d != 0: the native division on 64-bit
+// targets, udiv64_by32_portable on 32-bit ones (the same result).
+constexpr int64_t sdiv64_by32(int64_t n, int32_t d) noexcept {
+#if FIXEL_NATIVE_DIV64
+  return n / d;
+#else
+  const uint32_t dm = d < 0 ? 0u - static_cast<uint32_t>(d) : static_cast<uint32_t>(d);
+  return signed_quotient(udiv64_by32_portable(magnitude64(n), dm), (n < 0) != (d < 0));
+#endif
+}
+
+// floor(n / d) (raster_triangle.hpp's floor_div) for 0 < d < 2^32, likewise.
+constexpr int64_t floor_div_by32(int64_t n, uint32_t d) noexcept {
+#if FIXEL_NATIVE_DIV64
+  return n >= 0 ? n / d : -((-n + d - 1) / d);
+#else
+  uint32_t r = 0;
+  const uint64_t q = udiv64_by32_portable(magnitude64(n), d, &r);
+  return n >= 0 ? static_cast<int64_t>(q) : signed_quotient(q + (r != 0 ? 1u : 0u), true);
+#endif
+}
+
+// n / d for d != 0, without the 64-bit library division: udiv64_by32_portable for d < 2^32
+// (every caller's usual case), else a restoring division, one quotient bit a step.
+constexpr uint64_t udiv64_portable(uint64_t n, uint64_t d) noexcept {
+  if ((d >> 32) == 0) return udiv64_by32_portable(n, static_cast<uint32_t>(d));
+  uint64_t q = 0, r = 0;  // r < d <= 2^63 before each shift: no overflow
+  for (int i = 63; i >= 0; --i) {
+    r = (r << 1) | ((n >> i) & 1u);
+    if (r >= d) {
+      r -= d;
+      q |= uint64_t{1} << i;
+    }
+  }
+  return q;
+}
+
+// div_round64 through udiv64_portable: the same result for every num and den.
+constexpr int64_t div_round64_portable(int64_t num, int64_t den) noexcept {
+  if (den == 0) return div_round64(num, den);  // saturates by the sign; no division
+  const uint64_t d = magnitude64(den);
+  return signed_quotient(udiv64_portable(magnitude64(num) + d / 2, d), (num < 0) != (den < 0));
+}
+
+// div_round64, meant for 0 < den < 2^32: through udiv64_portable (always on 32-bit targets,
+// whose core then links no 64-bit library division; on 64-bit ones when `portable`), else the
+// native division. The same result either way, for every den.
+constexpr int64_t div_round64_den32(int64_t num, int64_t den, bool portable = !FIXEL_NATIVE_DIV64) noexcept {
+#if FIXEL_NATIVE_DIV64
+  if (!portable) return div_round64(num, den);
+#else
+  (void)portable;
+#endif
+  return div_round64_portable(num, den);
+}
+
+// num / den truncated toward zero (C++'s /) for den != 0, meant for 0 < den < 2^32; likewise
+// through udiv64_portable: the same result as num / den.
 constexpr int64_t div64_den32(int64_t num, int64_t den, bool portable = !FIXEL_NATIVE_DIV64) noexcept {
-  if (!portable || den <= 0 || den > 0xFFFFFFFF) return num / den;
-  const uint64_t mag = magnitude64(num);
-  if ((mag >> 32) >= static_cast<uint64_t>(den)) return num / den;
-  const uint64_t q = udiv64_32_portable(mag, static_cast<uint32_t>(den));
-  return num < 0 ? -static_cast<int64_t>(q) : static_cast<int64_t>(q);
+#if FIXEL_NATIVE_DIV64
+  if (!portable) return num / den;
+#else
+  (void)portable;
+#endif
+  if (den == 0) return 0;  // undefined for C++'s / as well; no caller divides by 0
+  return signed_quotient(udiv64_portable(magnitude64(num), magnitude64(den)), (num < 0) != (den < 0));
 }
 
 // a * b for a 64-bit a and an unsigned 32-bit b whose product fits int64: one native

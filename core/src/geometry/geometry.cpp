@@ -172,7 +172,7 @@ static uint32_t depth_raw(const Viewport& vp, Q16_16 w) noexcept {
   // near < w, so the quotient is < 2^28: the 32-bit-operand division applies when near > 0.
   const int64_t z = vp.near_plane.raw > 0
                         ? udiv64_32(static_cast<uint64_t>(vp.near_plane.raw) << 28, static_cast<uint32_t>(w.raw))
-                        : (int64_t{vp.near_plane.raw} << 28) / w.raw;
+                        : sdiv64_by32(int64_t{vp.near_plane.raw} << 28, w.raw);
   return z < 1 ? 1u : static_cast<uint32_t>(z);
 }
 

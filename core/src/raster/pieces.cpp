@@ -29,7 +29,7 @@ int64_t floor_div_fast(int64_t n, int64_t d) noexcept {
     const int32_t q = n32 / d32;  // truncates toward zero
     return (n32 % d32 != 0 && n32 < 0) ? q - 1 : q;
   }
-  return floor_div(n, d);
+  return floor_div_by32(n, static_cast<uint32_t>(d));  // 0 < d = 16 |A| < 2^21 (make_walk)
 }
 
 // Walk of edge e from row y: see EdgeWalk. r = E at the centre of pixel 0 of row y. (d = 16|A|
