@@ -36,11 +36,7 @@ set(_bt_cortex-m0-min MinSizeRel)
 set(_cpu_cortex-m0-min cortex-m0)
 set(_apps_cortex-m0-min lines_scene)
 # "|" separates the list (ExternalProject LIST_SEPARATOR).
-set(FIXEL_CONFIG_MINIMAL FIXEL_CONFIG_SHADING_FLAT=0 FIXEL_CONFIG_SHADING_PHONG=0 FIXEL_CONFIG_FORMAT_BGR565=0
-    FIXEL_CONFIG_FORMAT_RGB666=0 FIXEL_CONFIG_FORMAT_RGB888=0 FIXEL_CONFIG_FORMAT_XRGB8888=0
-    FIXEL_CONFIG_FORMAT_GREY4=0 FIXEL_CONFIG_FORMAT_MONO1=0 FIXEL_CONFIG_MAX_LIGHTS=1
-    FIXEL_CONFIG_GENERAL_LIGHTING=0 FIXEL_CONFIG_WORLD_LIGHTS=0 FIXEL_CONFIG_CLIPPING=0
-    FIXEL_CONFIG_BAND_SPLIT=0 FIXEL_CONFIG_CROWDED_ROWS=0)
+include(${CMAKE_CURRENT_LIST_DIR}/FixelConfigMinimal.cmake)
 string(JOIN "|" _config_cortex-m0-min ${FIXEL_CONFIG_MINIMAL})
 
 # fixel_cross_build(<target> <binary dir> <build type> <apps> <cmake args...>): one cross

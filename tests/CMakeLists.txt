@@ -26,7 +26,7 @@ set_source_files_properties(support/catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HE
 
 get_property(FIXEL_BOARD_LIBS GLOBAL PROPERTY FIXEL_BOARD_LIBS)
 
-foreach(label unit accuracy image driver qemu fuzz packaging rp2040 bake)
+foreach(label unit accuracy image driver qemu fuzz packaging rp2040 bake config)
   set(dir ${CMAKE_CURRENT_SOURCE_DIR}/${label})
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${label})

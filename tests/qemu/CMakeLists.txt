@@ -70,7 +70,7 @@ fixel_qemu_test(m0_s1_lines_on_mps2 lines-scene cortex-m0 lines_scene_mps2 --mac
 # refusal check and describe_failure in the app), so the
 # gate is 32 KiB until more of the core (general lights, clipping) becomes optional.
 fixel_qemu_test(microbit_s1_lines_minimal lines-scene cortex-m0-min lines_scene --modes gouraud)
-set(FIXEL_MIN_CORE_TEXT_MAX 32768 CACHE STRING "most .text bytes the core may add to the minimal M0 -Os image")
+set(FIXEL_MIN_CORE_TEXT_MAX 24000 CACHE STRING "most .text bytes the core may add to the minimal M0 -Os image")
 set(_min_require OFF)
 if(FIXEL_FIRMWARE)
   set(_min_require ON)
