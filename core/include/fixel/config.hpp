@@ -123,6 +123,15 @@
 #define FIXEL_CONFIG_CROWDED_ROWS 1
 #endif
 
+// ---- the x-y screen cache --------------------------------------------------------------------
+// 0 drops the 4-byte (x, y) screen cache and the culling it allows when triangles are
+// collected: the renderer always works as with RendererLimits::compact_cache = true (2 bytes a
+// vertex, culling at activation). Nothing is refused: the frames and stats are the same, the
+// arena smaller, the frame slower (each triangle is transformed again when activated).
+#ifndef FIXEL_CONFIG_XY_CACHE
+#define FIXEL_CONFIG_XY_CACHE 1
+#endif
+
 namespace fixel {
 namespace config {
 constexpr bool kShadingFlat = FIXEL_CONFIG_SHADING_FLAT != 0;
@@ -141,5 +150,6 @@ constexpr bool kWorldLights = FIXEL_CONFIG_WORLD_LIGHTS != 0;
 constexpr bool kClipping = FIXEL_CONFIG_CLIPPING != 0;
 constexpr bool kBandSplit = FIXEL_CONFIG_BAND_SPLIT != 0;
 constexpr bool kCrowdedRows = FIXEL_CONFIG_CROWDED_ROWS != 0;
+constexpr bool kXyCache = FIXEL_CONFIG_XY_CACHE != 0;
 }  // namespace config
 }  // namespace fixel

@@ -46,7 +46,7 @@ int32_t depth_step(const ActiveTriangle& a) noexcept {
 void fill_run(PixelFormat f, bool dither, PixelRgb8 c, int32_t y, int32_t x0, int32_t x1,
               uint8_t* line) noexcept {
   if (x1 <= x0) return;
-  if (static_cast<int>(f) < 4 && !dither) {  // the four 16-bit formats (kLut565's order)
+  if (static_cast<int>(f) < kLut565Count && !dither) {  // the 16-bit formats (kLut565's order)
     const Lut565& l = kLut565[static_cast<int>(f)];
     const uint16_t v = static_cast<uint16_t>(l.r(c.r) | l.g(c.g) | l.b(c.b));
     uint8_t* p = line + 2 * x0;
@@ -77,7 +77,7 @@ SpanContext make_span_context(PixelFormat format, bool dither, bool affine, cons
                               const Material* material, const LightingEnv* env,
                               const FastShading* fast) noexcept {
   SpanContext c{format, dither, affine, vp, material, env, fast, SpanWriter::any, nullptr};
-  if (bits_per_pixel(format) == 16 && !dither) {
+  if (bits_per_pixel(format) == 16 && !dither && static_cast<int>(format) < kLut565Count) {
     c.writer = SpanWriter::rgb16;
     c.lut = &kLut565[static_cast<int>(format)];
   } else if (kWriter888 && format == PixelFormat::rgb888) {

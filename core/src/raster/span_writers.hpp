@@ -74,8 +74,13 @@ constexpr Lut565 make_565(bool big_endian, bool bgr) noexcept {
 static_assert(static_cast<int>(PixelFormat::rgb565_be) == 0 && static_cast<int>(PixelFormat::rgb565_le) == 1 &&
                   static_cast<int>(PixelFormat::bgr565_be) == 2 && static_cast<int>(PixelFormat::bgr565_le) == 3,
               "kLut565 is indexed by the 16-bit formats' enum values");
-constexpr Lut565 kLut565[4] = {make_565(true, false), make_565(false, false), make_565(true, true),
-                               make_565(false, true)};
+// Without the BGR565 family (fixel/config.hpp) only the RGB565 tables: 3 KB less flash.
+constexpr int kLut565Count = config::kFormatBgr565 ? 4 : 2;
+constexpr Lut565 kLut565[kLut565Count] = {make_565(true, false), make_565(false, false)
+#if FIXEL_CONFIG_FORMAT_BGR565
+                                          , make_565(true, true), make_565(false, true)
+#endif
+};
 
 struct Writer565 {
   uint8_t* line;

@@ -108,7 +108,7 @@ void scan_triangles(Frame& f, bool count, Fn fn) {
   RenderStats& st = count ? *f.st : f.uncounted;
   for (uint16_t o = 0; o < f.scene->object_count; ++o) {
     const ObjectFrame& of = f.obj[o];
-    const ObjectScan os{&f.scene->objects[o], &of, f.cache != nullptr ? f.cache + of.vbase : nullptr,
+    const ObjectScan os{&f.scene->objects[o], &of, config::kXyCache && f.cache != nullptr ? f.cache + of.vbase : nullptr,
                         f.cache_y != nullptr ? f.cache_y + of.vbase : nullptr};
     const uint32_t n = os.so->mesh->triangle_count;
     for (uint32_t t = 0; t < n; ++t) {

@@ -60,6 +60,7 @@ RendererLimits normalised(RendererLimits l) noexcept {
   if (l.max_objects > 255) l.max_objects = 255;  // ActiveTriangle::object is 8 bits
   if (l.max_triangles > kMaxTotalTriangles) l.max_triangles = kMaxTotalTriangles;
   if (l.max_band_lines == 0) l.max_band_lines = 1;
+  if (!config::kXyCache) l.compact_cache = true;  // the only cache this build has
   return l;
 }
 
@@ -116,8 +117,9 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   // band_split.hpp: a screen cache shared by renderers (null without FIXEL_CONFIG_BAND_SPLIT)
   const VertexShare* share = config::kBandSplit ? target.vertices : nullptr;
   uint8_t* cache = share != nullptr ? static_cast<uint8_t*>(share->cache) : base + lay.cache;
-  f.cache = limits_.compact_cache ? nullptr : reinterpret_cast<CachedVertex*>(cache);
-  f.cache_y = limits_.compact_cache ? reinterpret_cast<int16_t*>(cache) : nullptr;
+  const bool compact = !config::kXyCache || limits_.compact_cache;
+  f.cache = compact ? nullptr : reinterpret_cast<CachedVertex*>(cache);
+  f.cache_y = compact ? reinterpret_cast<int16_t*>(cache) : nullptr;
   const uint32_t slots = shade_slots(limits_);
   f.shade = slots != 0 ? reinterpret_cast<ShadeSlot*>(base + lay.shade) : nullptr;
   f.shade_mask = slots - 1;

@@ -16,7 +16,7 @@ void project_object(Frame& f, uint16_t o, uint32_t lo, uint32_t hi) {
   const SceneObject& so = f.scene->objects[o];
   const Mesh& mesh = *so.mesh;
   const ObjectFrame& of = f.obj[o];
-  const bool compact = f.cache_y != nullptr;
+  const bool compact = !config::kXyCache || f.cache_y != nullptr;
   CachedVertex* cache = compact ? nullptr : f.cache + of.vbase;
   int16_t* cache_y = compact ? f.cache_y + of.vbase : nullptr;
   const uint32_t first = lo > of.vbase ? lo - of.vbase : 0;

@@ -96,7 +96,7 @@ __attribute__((noinline)) void activate(Frame& f, uint32_t g, int32_t y) {
   const ObjectFrame& of = f.obj[o];
   const SourceTriangle src{o, g, &mesh.triangles[g - of.tbase]};
   const MeshTriangle& tri = *src.tri;
-  if (f.cache == nullptr || f.cache[of.vbase + tri.v[0]].x_q4 == kNeedsClip ||
+  if (!config::kXyCache || f.cache == nullptr || f.cache[of.vbase + tri.v[0]].x_q4 == kNeedsClip ||
       f.cache[of.vbase + tri.v[1]].x_q4 == kNeedsClip || f.cache[of.vbase + tri.v[2]].x_q4 == kNeedsClip) {
     activate_clipped(f, src, y);
     return;
