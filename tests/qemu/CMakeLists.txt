@@ -63,14 +63,16 @@ fixel_qemu_test(lcd_scene lcd-scene arm926ej-s lcd_scene)
 fixel_qemu_test(microbit_s1_lines lines-scene cortex-m0 lines_scene)
 # The same M0 line-streaming app on the mps2-an385 model (4 MiB RAM).
 fixel_qemu_test(m0_s1_lines_on_mps2 lines-scene cortex-m0 lines_scene_mps2 --machine mps2-an385)
-# The minimal configuration of fixel/config.hpp (cortex-m0-min: Gouraud, RGB565, one light):
-# S1 Gouraud on the micro:bit == the host's full build, and the core's linked text within
-# FIXEL_MIN_CORE_TEXT_MAX and below the full build's (the options really drop code).
-# The goal is 16 KiB; the three options get the core from 39,346 to 31,794 bytes (with the
-# refusal check and describe_failure in the app), so the
-# gate is 32 KiB until more of the core (general lights, clipping) becomes optional.
+# The minimal configuration of fixel/config.hpp (cortex-m0-min, cmake/FixelConfigMinimal.cmake:
+# Gouraud, RGB565, one directional light on the fast lighting path, no clipping, no band sets,
+# no crowded-row path, the compact screen cache): S1 Gouraud on the micro:bit == the host's
+# full build, and the core's linked text within FIXEL_MIN_CORE_TEXT_MAX and below the full
+# build's (the options really drop code). M0 -Os, S1 line app, with the refusal check and
+# describe_failure in the app: 22,916 bytes (the full build 40,516), from 32,608 with the
+# first three options; the gate keeps ~2 % of margin. 16 KiB is the goal: what is left is the
+# code every Gouraud frame runs (docs/guide.md, section 8).
 fixel_qemu_test(microbit_s1_lines_minimal lines-scene cortex-m0-min lines_scene --modes gouraud)
-set(FIXEL_MIN_CORE_TEXT_MAX 24000 CACHE STRING "most .text bytes the core may add to the minimal M0 -Os image")
+set(FIXEL_MIN_CORE_TEXT_MAX 23400 CACHE STRING "most .text bytes the core may add to the minimal M0 -Os image")
 set(_min_require OFF)
 if(FIXEL_FIRMWARE)
   set(_min_require ON)
