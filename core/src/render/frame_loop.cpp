@@ -26,6 +26,12 @@ namespace fixel {
 using detail::kMaxTotalTriangles;
 using detail::refuse;
 using detail::scene_valid;
+
+// A renderer of a band set projects only its part of the vertices (it cannot see a vertex to
+// clip in the others' parts) and rebuilds its rows after a jump through the crowded-row path.
+static_assert(config::kBandSplit ? config::kClipping && config::kCrowdedRows : true,
+              "FIXEL_CONFIG_CLIPPING=0 or FIXEL_CONFIG_CROWDED_ROWS=0 needs FIXEL_CONFIG_BAND_SPLIT=0");
+
 namespace {
 
 // The frame ends early: the sink refused it, a line, or a buffer (acquire_lines).
