@@ -1,6 +1,8 @@
 // make_pieces: cull, clip and orient one source triangle (see raster_active.hpp).
 #include "fixel/raster_active.hpp"
 
+#include "fixel/config.hpp"
+
 namespace fixel {
 namespace {
 
@@ -27,7 +29,7 @@ int64_t floor_div_fast(int64_t n, int64_t d) noexcept {
     const int32_t q = n32 / d32;  // truncates toward zero
     return (n32 % d32 != 0 && n32 < 0) ? q - 1 : q;
   }
-  return floor_div(n, d);
+  return floor_div_by32(n, static_cast<uint32_t>(d));  // 0 < d = 16 |A| < 2^21 (make_walk)
 }
 
 // Walk of edge e from row y: see EdgeWalk. r = E at the centre of pixel 0 of row y. (d = 16|A|
@@ -152,6 +154,8 @@ PieceResult make_pieces(const Viewport& vp, const Vec3<Q16_16> eye[3], const Scr
     return PieceResult::ok;
   }
   *clipped = true;
+  // Without FIXEL_CONFIG_CLIPPING render refuses a scene with a vertex to clip.
+  if constexpr (!config::kClipping) return PieceResult::outside;
   ClipVertex poly[kMaxClipVertices];
   const int n = clip_triangle(vp, eye, poly);
   if (n < 3) return PieceResult::outside;

@@ -16,7 +16,7 @@ void project_object(Frame& f, uint16_t o, uint32_t lo, uint32_t hi) {
   const SceneObject& so = f.scene->objects[o];
   const Mesh& mesh = *so.mesh;
   const ObjectFrame& of = f.obj[o];
-  const bool compact = f.cache_y != nullptr;
+  const bool compact = !config::kXyCache || f.cache_y != nullptr;
   CachedVertex* cache = compact ? nullptr : f.cache + of.vbase;
   int16_t* cache_y = compact ? f.cache_y + of.vbase : nullptr;
   const uint32_t first = lo > of.vbase ? lo - of.vbase : 0;
@@ -26,6 +26,7 @@ void project_object(Frame& f, uint16_t o, uint32_t lo, uint32_t hi) {
     const Vec3<Q16_16> e = eye_position(of.xf, mesh.positions[v]);
     // A saturated eye coordinate sends the triangle to source_pieces, which refuses it.
     const bool ok = !saturated(e) && project(f.vp, e, &sv, false);  // the cache keeps x, y
+    if (!config::kClipping && !ok && f.clip_vertex == kNoClipVertex) f.clip_vertex = of.vbase + v;  // FIXEL_CONFIG_CLIPPING
     if (compact) {
       cache_y[v] = ok ? static_cast<int16_t>(sv.y_q4) : kNeedsClip;
     } else {
