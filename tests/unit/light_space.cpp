@@ -87,8 +87,10 @@ TEST_CASE("lights_to_eye, has_world_lights: only the first light_count lights co
   CHECK_FALSE(has_world_lights(env));
   REQUIRE(env.add(Light::directional(grey(1), p16(0, 0, 1))));
   CHECK_FALSE(has_world_lights(env));
+  CHECK(first_world_light(env) == -1);
   REQUIRE(env.add(Light::point(grey(1), p16(1, 2, 3), LightSpace::world)));
   CHECK(has_world_lights(env));
+  CHECK(first_world_light(env) == 1);
   const LightingEnv e = lights_to_eye(env, translation(p16(0, 0, -5)));
   CHECK_FALSE(has_world_lights(e));
   CHECK(e.lights[1].position == p16(1, 2, -2));

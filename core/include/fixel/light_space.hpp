@@ -31,8 +31,10 @@ Light light_to_eye(const Light& l, const Mat4<Q16_16>& view) noexcept;
 // Every light of env in eye space; the rest of env unchanged (in place, or as a copy).
 void move_lights_to_eye(LightingEnv& env, const Mat4<Q16_16>& view) noexcept;
 LightingEnv lights_to_eye(const LightingEnv& env, const Mat4<Q16_16>& view) noexcept;
+// The index of the first of env's first light_count lights given in world space, -1 if none.
+int first_world_light(const LightingEnv& env) noexcept;
 // Whether any of env's first light_count lights is given in world space.
-bool has_world_lights(const LightingEnv& env) noexcept;
+inline bool has_world_lights(const LightingEnv& env) noexcept { return first_world_light(env) >= 0; }
 
 // r.render() of the scene with its lights moved into eye space (the same frame and stats as
 // rendering that scene directly).

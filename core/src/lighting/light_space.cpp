@@ -25,11 +25,11 @@ LightingEnv lights_to_eye(const LightingEnv& env, const Mat4<Q16_16>& view) noex
   return e;
 }
 
-bool has_world_lights(const LightingEnv& env) noexcept {
+int first_world_light(const LightingEnv& env) noexcept {
   const int n = env.light_count < kMaxLights ? env.light_count : kMaxLights;
   for (int i = 0; i < n; ++i)
-    if (env.lights[i].space == LightSpace::world) return true;
-  return false;
+    if (env.lights[i].space == LightSpace::world) return i;
+  return -1;
 }
 
 bool render_with_eye_lights(Renderer& r, const Scene& scene, const RenderTarget& target, LineSink& sink,

@@ -91,9 +91,8 @@ bool Renderer::render(const Scene& scene, const RenderTarget& target, LineSink& 
   RenderStats& st = stats != nullptr ? *stats : local;
   st = RenderStats{};
   if constexpr (!config::kWorldLights) {
-    for (int i = 0; i < scene.lighting.light_count && i < kMaxLights; ++i)
-      if (scene.lighting.lights[i].space == LightSpace::world)
-        return refuse(st, FrameLimit::world_lights_compiled_out, 0, static_cast<uint32_t>(i));
+    const int w = first_world_light(scene.lighting);
+    if (w >= 0) return refuse(st, FrameLimit::world_lights_compiled_out, 0, static_cast<uint32_t>(w));
   }
   Frame f{};
   f.scene = &scene;
