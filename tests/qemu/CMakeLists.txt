@@ -68,7 +68,7 @@ fixel_qemu_test(m0_s1_lines_on_mps2 lines-scene cortex-m0 lines_scene_mps2 --mac
 # no crowded-row path, the compact screen cache): S1 Gouraud on the micro:bit == the host's
 # full build, and the core's linked text within FIXEL_MIN_CORE_TEXT_MAX and below the full
 # build's (the options really drop code). M0 -Os, S1 line app, with the refusal check and
-# describe_failure in the app: 22,916 bytes (the full build 40,516), from 32,608 with the
+# describe_failure in the app: 22,976 bytes (the full build 44,008), from 32,608 with the
 # first three options; the gate keeps ~2 % of margin. 16 KiB is the goal: what is left is the
 # code every Gouraud frame runs (docs/guide.md, section 8).
 fixel_qemu_test(microbit_s1_lines_minimal lines-scene cortex-m0-min lines_scene --modes gouraud)
